@@ -1,0 +1,141 @@
+#include "core/cli/Cli.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "core/cli/Args.h"
+#include "core/cli/Commands.h"
+#include "core/cli/ConsoleProgress.h"
+#include "core/util/Error.h"
+
+namespace sw::cli {
+namespace {
+
+struct Command {
+  const char* name;
+  const char* synopsis;
+  const char* summary;
+  int (*run)(const std::vector<std::string>& args, Progress& progress);
+  // Empty when the engine exists; otherwise the issue that brings it.
+  const char* pending;
+};
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> table = {
+      {"info", "info PATH", "describe and validate a campaign, cloud or Tiff3D file", &runInfo,
+       ""},
+      {"simulate", "simulate --preset NAME --out DIR [--seed N] [--config FILE]",
+       "write a simulated reference and current campaign with truth.json", &runSimulate, ""},
+      {"import-cloud", "import-cloud CLOUD --out DIR [--slice-height M]",
+       "turn one world-frame cloud into a campaign of depth slices", &runImportCloud, ""},
+      {"fuse", "fuse CAMPAIGN --out VOLUME [--voxel M] [--truncation M] [--max-weight N]",
+       "fuse a campaign into a TSD volume file", nullptr, "the TSD volume engine (issue 3)"},
+      {"mesh", "mesh VOLUME --out MESH.ply", "extract the surface of a volume", nullptr,
+       "the TSD volume engine (issue 3)"},
+      {"slice", "slice VOLUME --depth D --out PNG", "draw the red/blue slice at depth D", nullptr,
+       "the TSD volume engine (issue 3)"},
+      {"align", "align REFERENCE CURRENT --out DIR", "correct the drift of CURRENT", nullptr,
+       "drift-correcting alignment (issue 4)"},
+      {"diff", "diff REFERENCE CURRENT --out changes.json", "compare two volumes or campaigns",
+       nullptr, "change detection (issue 5)"},
+      {"inspect", "inspect REFERENCE CURRENT --out DIR", "fuse, align, fuse, compare", nullptr,
+       "change detection (issue 5)"},
+      {"report", "report PROJECT_OR_DIR --out report.pdf", "write the inspection report", nullptr,
+       "projects and reports (issue 7)"},
+  };
+  return table;
+}
+
+void printHelp(std::FILE* to) {
+  std::fprintf(to,
+               "ShaftWatch %s: change detection in vertical mine shafts.\n\n"
+               "usage: shaftwatch                 open the desktop application\n"
+               "       shaftwatch COMMAND [ARGS]  run headless\n"
+               "       shaftwatch --help | --version\n\ncommands:\n",
+               SHAFTWATCH_VERSION);
+  for (const Command& c : commands()) {
+    std::fprintf(to, "  %-14s %s%s\n", c.name, c.summary,
+                 c.run == nullptr ? "  [not yet available]" : "");
+    std::fprintf(to, "  %-14s   shaftwatch %s\n", "", c.synopsis);
+  }
+  std::fprintf(to,
+               "\ncommon options: --quiet (no progress on stderr), --help\n"
+               "exit status: 0 success, 1 failure while running, 2 bad usage or bad input\n");
+}
+
+const Command* findCommand(const std::string& name) {
+  const auto& table = commands();
+  const auto it =
+      std::find_if(table.begin(), table.end(), [&](const Command& c) { return name == c.name; });
+  return it == table.end() ? nullptr : &*it;
+}
+
+}  // namespace
+
+bool wantsCommandLine(int argc, char** argv) {
+  if (argc < 2) return false;
+  const std::string first = argv[1];
+  if (first == "--help" || first == "-h" || first == "--version" || first == "help") return true;
+  // Anything else not starting with '-' is a subcommand (known or not: an unknown one is a usage
+  // error, not a reason to open a window). Qt's own options (-platform ...) go to the GUI.
+  return first.empty() || first[0] != '-';
+}
+
+int run(int argc, char** argv) {
+  std::vector<std::string> args(argv + std::min(argc, 1), argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    printHelp(stdout);
+    return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "--version") {
+    std::printf("shaftwatch %s\n", SHAFTWATCH_VERSION);
+    return 0;
+  }
+  const Command* command = findCommand(args[0]);
+  if (command == nullptr) {
+    std::fprintf(stderr, "shaftwatch: unknown command '%s' (see shaftwatch --help)\n",
+                 args[0].c_str());
+    return 2;
+  }
+  std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (std::find(rest.begin(), rest.end(), "--help") != rest.end()) {
+    std::printf("usage: shaftwatch %s\n%s\n", command->synopsis, command->summary);
+    return 0;
+  }
+  if (command->run == nullptr) {
+    std::fprintf(stderr, "shaftwatch %s: not available yet; it arrives with %s.\n", command->name,
+                 command->pending);
+    return 1;
+  }
+  const bool quiet = std::find(rest.begin(), rest.end(), "--quiet") != rest.end();
+  std::erase(rest, std::string("--quiet"));
+  ConsoleProgress progress(quiet);
+  try {
+    const int status = command->run(rest, progress);
+    progress.finish();
+    return status;
+  } catch (const UsageError& e) {
+    progress.finish();
+    std::fprintf(stderr, "shaftwatch %s: %s\nusage: shaftwatch %s\n", command->name, e.what(),
+                 command->synopsis);
+    return 2;
+  } catch (const InputError& e) {
+    progress.finish();
+    std::fprintf(stderr, "shaftwatch %s: error: %s\n", command->name, e.what());
+    return 2;
+  } catch (const Cancelled&) {
+    progress.finish();
+    std::fprintf(stderr, "shaftwatch %s: cancelled\n", command->name);
+    return 1;
+  } catch (const std::exception& e) {
+    progress.finish();
+    std::fprintf(stderr, "shaftwatch %s: failed: %s\n", command->name, e.what());
+    return 1;
+  }
+}
+
+}  // namespace sw::cli

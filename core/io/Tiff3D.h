@@ -1,0 +1,47 @@
+#pragma once
+// Tiff3D: one multi-page TIFF per frame of the 8-camera panoramic rig (docs/tiff3d.md).
+// Per camera k: an RGB 8-bit page, then a float32 depth page (z-depth in metres along the optical
+// axis; 0 or NaN = no measurement) whose ImageDescription holds the camera's JSON:
+// {"camera": k, "width", "height", "fx", "fy", "cx", "cy", "T_rig_camera": [16 row-major]}.
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/geometry/Pose.h"
+
+namespace sw {
+
+struct PinholeIntrinsics {
+  int width = 0;
+  int height = 0;
+  double fx = 0, fy = 0, cx = 0, cy = 0;  // pixels
+};
+
+struct Tiff3DCamera {
+  int index = 0;
+  PinholeIntrinsics intrinsics;
+  Pose T_rig_camera = Pose::Identity();
+  std::vector<float> depth_m;        // width*height, row-major; 0 or NaN = no measurement
+  std::vector<std::uint8_t> rgb;     // width*height*3, or empty when written without colour
+
+  float depthAt(int u, int v) const {
+    return depth_m[static_cast<std::size_t>(v) * static_cast<std::size_t>(intrinsics.width) +
+                   static_cast<std::size_t>(u)];
+  }
+};
+
+struct Tiff3DFrame {
+  std::vector<Tiff3DCamera> cameras;
+};
+
+Tiff3DFrame readTiff3D(const std::filesystem::path& path);
+// The same from memory (used by the fuzzer); `name` appears in messages.
+Tiff3DFrame parseTiff3D(std::span<const std::byte> bytes, const std::string& name);
+
+// Atomic; cameras with empty rgb get a grey colour page so every camera has both pages.
+void writeTiff3D(const std::filesystem::path& path, const Tiff3DFrame& frame);
+
+}  // namespace sw

@@ -1,0 +1,34 @@
+#include "core/util/Error.h"
+
+namespace sw {
+namespace {
+
+std::string compose(const std::string& file, const InputLocation& where,
+                    const std::string& problem) {
+  std::string out = file;
+  const std::string loc = where.describe();
+  if (!loc.empty()) out += ": " + loc;
+  out += ": " + problem;
+  return out;
+}
+
+}  // namespace
+
+std::string InputLocation::describe() const {
+  if (line) return "line " + std::to_string(*line);
+  if (byte_offset) return "byte " + std::to_string(*byte_offset);
+  return key;
+}
+
+InputError::InputError(std::string file, InputLocation where, std::string problem)
+    : std::runtime_error(compose(file, where, problem)),
+      file_(std::move(file)),
+      where_(std::move(where)),
+      problem_(std::move(problem)) {}
+
+InputError::InputError(std::string file, std::string problem)
+    : InputError(std::move(file), InputLocation{}, std::move(problem)) {}
+
+std::string displayName(const std::filesystem::path& p) { return p.string(); }
+
+}  // namespace sw

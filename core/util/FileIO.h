@@ -1,0 +1,46 @@
+#pragma once
+// Whole-file reading into memory and atomic writing.
+//
+// Readers parse from a byte span, so the same code serves files, fuzzers and tests. Writers never
+// leave a half-written file under the final name: they write "NAME.tmp-PID", flush, fsync and
+// rename over the target, so a killed process leaves either the old file or the new one.
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <ostream>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace sw {
+
+// The bytes of a file, memory-mapped read-only. Throws InputError naming the file when it cannot
+// be opened (missing, a directory, unreadable).
+class MappedFile {
+ public:
+  explicit MappedFile(const std::filesystem::path& path);
+  ~MappedFile();
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+
+  std::span<const std::byte> bytes() const { return {data_, size_}; }
+  std::string_view text() const { return {reinterpret_cast<const char*>(data_), size_}; }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+  const std::byte* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
+// Writes through `write` into a temporary beside `path`, then renames it into place. If `write`
+// throws, the temporary is removed and the exception propagates; the old file is untouched.
+void writeFileAtomically(const std::filesystem::path& path,
+                         const std::function<void(std::ostream&)>& write);
+
+// Convenience for small text files.
+void writeTextAtomically(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace sw

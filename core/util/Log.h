@@ -1,0 +1,22 @@
+#pragma once
+// One small logger that the CLI and the GUI route (STYLE.md: no std::cout in algorithms).
+// The sink is set once at start-up by the application; core only calls log().
+
+#include <functional>
+#include <string>
+#include <string_view>
+
+namespace sw {
+
+enum class LogLevel { Debug, Info, Warning, Error };
+
+using LogSink = std::function<void(LogLevel, std::string_view)>;
+
+// Replaces the sink; thread-safe. The default sink writes warnings and errors to stderr.
+void setLogSink(LogSink sink);
+void log(LogLevel level, std::string_view message);
+
+inline void logInfo(std::string_view m) { log(LogLevel::Info, m); }
+inline void logWarning(std::string_view m) { log(LogLevel::Warning, m); }
+
+}  // namespace sw

@@ -1,0 +1,36 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Real scans that nobody on this project made (../shared/data/real, see its README).
+set(SHAFTWATCH_REAL_DATA "${PROJECT_SOURCE_DIR}/../shared/data/real")
+
+# Unit tests of core: one executable, one ctest entry per test.
+file(GLOB core_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_executable(shaftwatch_core_tests ${core_test_sources} support/TestSupport.cpp)
+target_include_directories(shaftwatch_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shaftwatch_core_tests PRIVATE shaftwatch_core GTest::gtest GTest::gtest_main
+  TIFF::TIFF)
+target_compile_definitions(shaftwatch_core_tests PRIVATE
+  SHAFTWATCH_REAL_DATA="${SHAFTWATCH_REAL_DATA}")
+shaftwatch_set_warnings(shaftwatch_core_tests)
+
+# PCL is used only here, as an independent writer of PCD files to check our reader against.
+# Linked through pkg-config (TOOLCHAIN.md item 2).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PCL_IO IMPORTED_TARGET pcl_io)
+if(PCL_IO_FOUND)
+  target_link_libraries(shaftwatch_core_tests PRIVATE PkgConfig::PCL_IO)
+  target_compile_definitions(shaftwatch_core_tests PRIVATE SHAFTWATCH_HAVE_PCL_IO=1)
+endif()
+gtest_discover_tests(shaftwatch_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+
+# End-to-end tests of the shaftwatch command line.
+file(GLOB cli_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(shaftwatch_cli_tests ${cli_test_sources} support/TestSupport.cpp)
+target_include_directories(shaftwatch_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shaftwatch_cli_tests PRIVATE shaftwatch_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(shaftwatch_cli_tests PRIVATE
+  SHAFTWATCH_EXE="$<TARGET_FILE:shaftwatch>" SHAFTWATCH_REAL_DATA="${SHAFTWATCH_REAL_DATA}")
+add_dependencies(shaftwatch_cli_tests shaftwatch)
+shaftwatch_set_warnings(shaftwatch_cli_tests)
+gtest_discover_tests(shaftwatch_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
