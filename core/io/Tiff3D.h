@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry/PointCloud.h"
 #include "core/geometry/Pose.h"
 
 namespace sw {
@@ -43,5 +44,17 @@ Tiff3DFrame parseTiff3D(std::span<const std::byte> bytes, const std::string& nam
 
 // Atomic; cameras with empty rgb get a grey colour page so every camera has both pages.
 void writeTiff3D(const std::filesystem::path& path, const Tiff3DFrame& frame);
+// The bytes writeTiff3D stores. Both throw std::invalid_argument for a frame that parseTiff3D
+// would refuse (no camera, sizes that disagree, fx <= 0, negative or infinite depth, ...).
+std::vector<std::byte> encodeTiff3D(const Tiff3DFrame& frame);
+
+// Camera frame (OpenCV): x right, y down, z forward along the optical axis; metres. Pixel (u, v)
+// is column u, row v, and integer coordinates are pixel centres, so a depth z at (u, v) is the
+// point ((u - cx) z / fx, (v - cy) z / fy, z). Pixels with depth 0 or NaN are skipped; `stride`
+// (>= 1) takes every stride-th column and row. Colour comes along when the camera has rgb.
+PointCloud pointsInCameraFrame(const Tiff3DCamera& camera, int stride = 1);
+// All cameras' points mapped by T_rig_camera into the rig frame (origin zero). Colour is kept
+// when any camera has it; cameras without rgb then contribute grey points.
+PointCloud pointsInRigFrame(const Tiff3DFrame& frame, int stride = 1);
 
 }  // namespace sw

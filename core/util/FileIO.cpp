@@ -67,4 +67,43 @@ void writeTextAtomically(const fs::path& path, const std::string& text) {
   writeFileAtomically(path, [&](std::ostream& out) { out.write(text.data(), static_cast<std::streamsize>(text.size())); });
 }
 
+StagedDirectory::StagedDirectory(fs::path final_path, std::string marker)
+    : final_(std::move(final_path)) {
+  if (final_.filename().empty()) final_ = final_.parent_path();  // "out/" -> "out"
+  if (fs::exists(final_)) {
+    if (!fs::is_directory(final_))
+      throw UsageError(displayName(final_) + " exists and is not a directory");
+    if (!fs::is_empty(final_) && !fs::exists(final_ / marker))
+      throw UsageError(displayName(final_) + " exists and is not an earlier output of this command (no " + marker +
+                       "); choose another --out or remove it");
+  }
+  const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");
+  fs::create_directories(parent);
+  staging_ = parent / ("." + final_.filename().string() + ".partial-" + std::to_string(::getpid()));
+  std::error_code ec;
+  fs::remove_all(staging_, ec);  // left by a killed run with the same pid
+  fs::create_directory(staging_);
+}
+
+StagedDirectory::~StagedDirectory() {
+  if (committed_) return;
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+}
+
+void StagedDirectory::commit() {
+  if (fs::exists(final_)) {
+    // Move the old output aside first so that the final name is never missing for long and
+    // never holds a mixture.
+    const fs::path old = staging_.string() + ".old";
+    fs::rename(final_, old);
+    fs::rename(staging_, final_);
+    std::error_code ec;
+    fs::remove_all(old, ec);
+  } else {
+    fs::rename(staging_, final_);
+  }
+  committed_ = true;
+}
+
 }  // namespace sw

@@ -43,4 +43,26 @@ void writeFileAtomically(const std::filesystem::path& path,
 // Convenience for small text files.
 void writeTextAtomically(const std::filesystem::path& path, const std::string& text);
 
+// A directory that is built under a temporary sibling name and renamed into place by commit().
+// Until then the final name shows either nothing or the previous complete output, never a
+// half-written one. An existing directory at the final name is replaced only when it is empty or
+// holds `marker` (a file that proves it is an earlier output of the same command, e.g.
+// "campaign.json"); anything else is refused, so no user data is lost.
+class StagedDirectory {
+ public:
+  StagedDirectory(std::filesystem::path final_path, std::string marker);
+  ~StagedDirectory();  // removes the staging directory unless committed
+  StagedDirectory(const StagedDirectory&) = delete;
+  StagedDirectory& operator=(const StagedDirectory&) = delete;
+
+  const std::filesystem::path& path() const { return staging_; }
+  const std::filesystem::path& finalPath() const { return final_; }
+  void commit();
+
+ private:
+  std::filesystem::path final_;
+  std::filesystem::path staging_;
+  bool committed_ = false;
+};
+
 }  // namespace sw

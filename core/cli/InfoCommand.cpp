@@ -1,0 +1,153 @@
+// shaftwatch info PATH: describes and validates a campaign, a point cloud or a Tiff3D file.
+// It is what an inspector runs first on data from the field, so it reads everything and lists
+// every problem it finds. Exit 0 when the input is usable, 2 when it is not.
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "core/campaign/CampaignCheck.h"
+#include "core/cli/Args.h"
+#include "core/cli/Commands.h"
+#include "core/io/PointCloudIO.h"
+#include "core/io/Tiff3D.h"
+#include "core/util/Error.h"
+#include "core/util/FileIO.h"
+
+namespace sw::cli {
+namespace fs = std::filesystem;
+namespace {
+
+void printBounds(const char* label, const Bounds3d& b) {
+  if (b.empty()) {
+    std::printf("  %-18s none\n", label);
+    return;
+  }
+  const Eigen::Vector3d size = b.max - b.min;
+  std::printf("  %-18s x %.3f .. %.3f, y %.3f .. %.3f, z %.3f .. %.3f m (%.2f x %.2f x %.2f m)\n",
+              label, b.min.x(), b.max.x(), b.min.y(), b.max.y(), b.min.z(), b.max.z(), size.x(),
+              size.y(), size.z());
+}
+
+void printDepthRange(const char* label, const Bounds3d& b) {
+  if (b.empty()) return;
+  // Depth below the collar is -z (DESIGN.md).
+  std::printf("  %-18s %.2f .. %.2f m below the collar\n", label, -b.max.z(), -b.min.z());
+}
+
+int describeCampaign(const fs::path& path, Progress& progress) {
+  const Campaign c = loadCampaign(path);
+  std::printf("campaign %s\n", displayName(path).c_str());
+  if (!c.name.empty()) std::printf("  %-18s %s\n", "name", c.name.c_str());
+  if (!c.date.empty()) std::printf("  %-18s %s\n", "date", c.date.c_str());
+  if (!c.mine.empty() || !c.shaft.empty())
+    std::printf("  %-18s %s / %s\n", "site", c.mine.c_str(), c.shaft.c_str());
+  std::printf("  %-18s %s\n", "sensor", toString(c.sensor));
+  std::printf("  %-18s %zu\n", "frames", c.frames.size());
+
+  const CampaignSummary s = checkCampaign(c, progress);
+  std::printf("  %-18s %zu in all; per frame min %zu, median %zu, max %zu\n", "points",
+              s.total_points, s.points_min, s.points_median, s.points_max);
+  printBounds("extent (world)", s.extent_world);
+  printDepthRange("depth of points", s.extent_world);
+  printDepthRange("depth of sensor", s.sensor_positions);
+  std::printf("  %-18s %.2f m\n", "trajectory length", s.trajectory_length_m);
+  if (s.problems.empty()) {
+    std::printf("  no problems found\n");
+  } else {
+    std::printf("  %zu problem(s):\n", s.problems.size());
+    for (const Problem& p : s.problems)
+      std::printf("    %s: %s\n", p.severity == Problem::Severity::Error ? "error" : "warning",
+                  p.message.c_str());
+  }
+  std::printf("  %s\n", s.usable() ? "usable" : "NOT usable");
+  return s.usable() ? 0 : 2;
+}
+
+int describeCloud(const fs::path& path) {
+  const PointCloud cloud = readPointCloud(path);
+  std::printf("point cloud %s\n", displayName(path).c_str());
+  std::printf("  %-18s %zu\n", "points", cloud.size());
+  std::printf("  %-18s %.3f %.3f %.3f\n", "origin", cloud.origin.x(), cloud.origin.y(),
+              cloud.origin.z());
+  std::printf("  %-18s %s%s\n", "attributes", cloud.hasIntensity() ? "intensity " : "",
+              cloud.hasColor() ? "rgb" : (cloud.hasIntensity() ? "" : "none"));
+  const Bounds3d b = bounds(cloud);
+  printBounds("extent", b);
+  printDepthRange("depth", b);
+  if (cloud.empty()) {
+    std::printf("  problem: the cloud has no points\n  NOT usable\n");
+    return 2;
+  }
+  std::printf("  usable\n");
+  return 0;
+}
+
+int describeTiff3D(const fs::path& path) {
+  const Tiff3DFrame frame = readTiff3D(path);
+  std::printf("Tiff3D frame %s\n", displayName(path).c_str());
+  std::printf("  %-18s %zu\n", "cameras", frame.cameras.size());
+  std::size_t total_valid = 0;
+  for (const Tiff3DCamera& cam : frame.cameras) {
+    std::size_t valid = 0;
+    float zmin = 0, zmax = 0;
+    for (float z : cam.depth_m) {
+      if (!(z > 0)) continue;
+      zmin = valid == 0 ? z : std::min(zmin, z);
+      zmax = valid == 0 ? z : std::max(zmax, z);
+      ++valid;
+    }
+    total_valid += valid;
+    const auto& k = cam.intrinsics;
+    const Eigen::Vector3d t = cam.T_rig_camera.translation();
+    std::printf(
+        "  camera %d: %dx%d, fx %.1f fy %.1f cx %.1f cy %.1f, at (%.3f, %.3f, %.3f) m, %zu depth "
+        "pixels (%.1f %%), z %.2f .. %.2f m%s\n",
+        cam.index, k.width, k.height, k.fx, k.fy, k.cx, k.cy, t.x(), t.y(), t.z(), valid,
+        cam.depth_m.empty() ? 0.0 : 100.0 * static_cast<double>(valid) / static_cast<double>(cam.depth_m.size()),
+        static_cast<double>(zmin), static_cast<double>(zmax), cam.rgb.empty() ? "" : ", colour");
+  }
+  printBounds("extent (rig)", bounds(pointsInRigFrame(frame)));
+  if (total_valid == 0) {
+    std::printf("  problem: no camera holds a depth measurement\n  NOT usable\n");
+    return 2;
+  }
+  std::printf("  usable\n");
+  return 0;
+}
+
+bool hasExtension(const fs::path& p, std::initializer_list<const char*> exts) {
+  std::string e = p.extension().string();
+  for (char& ch : e) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  for (const char* x : exts)
+    if (e == x) return true;
+  return false;
+}
+
+}  // namespace
+
+int runInfo(const std::vector<std::string>& args, Progress& progress) {
+  const Args a(args, {}, 1, 1);
+  const fs::path path = a.positional()[0];
+  if (!fs::exists(path)) throw InputError(displayName(path), "no such file or directory");
+
+  if (fs::is_directory(path)) {
+    if (fs::exists(path / "campaign.json")) return describeCampaign(path, progress);
+    // A simulation output: describe both campaigns.
+    if (fs::exists(path / "truth.json") && fs::is_directory(path / "reference") &&
+        fs::is_directory(path / "current")) {
+      const int ref = describeCampaign(path / "reference", progress);
+      std::printf("\n");
+      const int cur = describeCampaign(path / "current", progress);
+      return std::max(ref, cur);
+    }
+    throw InputError(displayName(path),
+                     "not a campaign directory (no campaign.json) nor a simulation output");
+  }
+  if (hasExtension(path, {".json"})) return describeCampaign(path, progress);
+  if (hasExtension(path, {".tif", ".tiff", ".tiff3d"})) return describeTiff3D(path);
+  cloudFormatFromPath(path);  // throws a clear error for unknown or unsupported extensions
+  return describeCloud(path);
+}
+
+}  // namespace sw::cli

@@ -1,0 +1,304 @@
+// XYZ / CSV / PTS text reader: one point per line, "x y z [more columns]".
+//
+// Fields are separated by whitespace, commas or semicolons; the separator is fixed by the first
+// line that is not a comment, so a German "1,5;2,5;3,0" is refused rather than misread. The file
+// is scanned in place (no string per line) and numbers go through std::from_chars, which ignores
+// the locale.
+//
+// Columns beyond x y z, when there is no header line to name them:
+//   4 or 5 columns          x y z intensity [...]
+//   6 columns               x y z r g b when columns 4-6 are integers 0..255 on every line;
+//                           otherwise nothing is taken (such files usually hold normals)
+//   7 or more columns       x y z intensity, and r g b from columns 5-7 when they are 0..255
+//                           integers on every line
+// A header line ("x,y,z" or "X;Y;Z;Intensity") names the columns instead: x/y/z, intensity
+// (intensity, scalar_intensity, i) and red/green/blue (or r/g/b), case-insensitive.
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "core/io/PointCloudIO.h"
+#include "core/util/Error.h"
+
+namespace sw {
+namespace {
+
+// Larger magnitudes (metres) cannot be real coordinates, and their difference from the origin
+// could overflow a float.
+constexpr double kMaxCoordinate = 1e18;
+// More columns than this on a line is not a point cloud.
+constexpr std::size_t kMaxColumns = 64;
+
+bool isBlank(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && isBlank(s.front()))
+    s.remove_prefix(1);
+  while (!s.empty() && isBlank(s.back()))
+    s.remove_suffix(1);
+  return s;
+}
+
+std::string shown(std::string_view s) {
+  std::string out = "\"";
+  for (std::size_t i = 0; i < s.size() && i < 40; ++i)
+    out += (s[i] >= 0x20 && s[i] < 0x7f) ? s[i] : '?';
+  if (s.size() > 40) out += "...";
+  return out + "\"";
+}
+
+std::optional<double> parseNumber(std::string_view s) {
+  if (s.size() > 1 && s[0] == '+') s.remove_prefix(1);
+  double v = 0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
+  return v;
+}
+
+bool isByte(double v) {
+  return v >= 0 && v <= 255 && v == std::floor(v);
+}
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out)
+    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  return out;
+}
+
+// Splits one line into fields without allocating. '\0' as separator means runs of whitespace.
+struct Fields {
+  std::array<std::string_view, kMaxColumns> f;
+  std::size_t n = 0;
+  bool too_many = false;
+};
+
+void split(std::string_view line, char sep, Fields& out) {
+  out.n = 0;
+  out.too_many = false;
+  const auto push = [&](std::string_view field) {
+    if (out.n == kMaxColumns)
+      out.too_many = true;
+    else
+      out.f[out.n++] = field;
+  };
+  if (sep == '\0') {
+    std::size_t i = 0;
+    while (true) {
+      while (i < line.size() && isBlank(line[i]))
+        ++i;
+      if (i == line.size()) return;
+      std::size_t j = i;
+      while (j < line.size() && !isBlank(line[j]))
+        ++j;
+      push(line.substr(i, j - i));
+      i = j;
+    }
+  }
+  std::size_t i = 0;
+  while (true) {
+    const std::size_t j = line.find(sep, i);
+    if (j == std::string_view::npos) {
+      // A trailing separator ("1,2,3,") does not open an empty last column.
+      if (i < line.size() || out.n == 0) push(trim(line.substr(i)));
+      return;
+    }
+    push(trim(line.substr(i, j - i)));
+    i = j + 1;
+  }
+}
+
+// Where each kind of value lives; npos when absent.
+struct Columns {
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+  std::size_t count = 0;
+  std::array<std::size_t, 3> xyz{0, 1, 2};
+  std::size_t intensity = npos;
+  std::array<std::size_t, 3> rgb{npos, npos, npos};
+  bool rgb_named = false;  // named by a header: values that are not 0..255 are an error
+};
+
+Columns columnsFromHeader(const Fields& names, std::size_t line, const std::string& file) {
+  Columns c;
+  c.count = names.n;
+  std::array<bool, 3> have{};
+  for (std::size_t k = 0; k < names.n; ++k) {
+    const std::string n = lower(names.f[k]);
+    const auto set = [&](std::size_t& slot) {
+      if (slot == Columns::npos) slot = k;
+    };
+    if (n == "x" || n == "y" || n == "z") {
+      const std::size_t axis = static_cast<std::size_t>(n[0] - 'x');
+      if (!have[axis]) c.xyz[axis] = k;
+      have[axis] = true;
+    } else if (n == "intensity" || n == "scalar_intensity" || n == "i") {
+      set(c.intensity);
+    } else if (n == "red" || n == "r") {
+      set(c.rgb[0]);
+    } else if (n == "green" || n == "g") {
+      set(c.rgb[1]);
+    } else if (n == "blue" || n == "b") {
+      set(c.rgb[2]);
+    }
+  }
+  // A header that does not name all of x, y and z keeps the first three columns as x y z.
+  if (!(have[0] && have[1] && have[2])) c.xyz = {0, 1, 2};
+  if (names.n < 3)
+    throw InputError(
+        file, InputLocation::atLine(line),
+        "header line names only " + std::to_string(names.n) + " columns; x, y and z are needed");
+  c.rgb_named =
+      std::none_of(c.rgb.begin(), c.rgb.end(), [](std::size_t k) { return k == Columns::npos; });
+  if (!c.rgb_named) c.rgb = {Columns::npos, Columns::npos, Columns::npos};
+  return c;
+}
+
+Columns columnsFromCount(std::size_t n) {
+  Columns c;
+  c.count = n;
+  if (n == 4 || n == 5 || n >= 7) c.intensity = 3;
+  if (n == 6) c.rgb = {3, 4, 5};
+  if (n >= 7) c.rgb = {4, 5, 6};
+  return c;
+}
+
+}  // namespace
+
+PointCloud parseXyz(std::span<const std::byte> bytes, const std::string& name,
+                    const CloudReadOptions& options) {
+  std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 byte order mark
+
+  const auto fail = [&](std::uint64_t line, const std::string& problem) {
+    throw InputError(name, InputLocation::atLine(line), problem);
+  };
+
+  PointCloudBuilder builder =
+      options.origin ? PointCloudBuilder(*options.origin) : PointCloudBuilder();
+  std::vector<float> intensity;
+  std::vector<std::array<std::uint8_t, 3>> rgb;
+  bool rgb_ok = true;  // every line so far has 0..255 integers in the colour columns
+
+  char sep = 0;
+  bool first = true;  // the next content line is the first one (header or PTS count allowed)
+  std::optional<Columns> cols;
+  std::optional<std::uint64_t> pts_count;  // a Leica PTS point-count line
+  std::uint64_t first_data_line = 0, n_points = 0;
+  Fields fields;
+  std::array<double, kMaxColumns> values{};
+
+  std::size_t pos = 0;
+  std::uint64_t line_no = 0;
+  while (pos < text.size()) {
+    const std::size_t nl = text.find('\n', pos);
+    const std::size_t end = nl == std::string_view::npos ? text.size() : nl;
+    const std::string_view line = trim(text.substr(pos, end - pos));
+    pos = nl == std::string_view::npos ? text.size() : nl + 1;
+    ++line_no;
+    if (line.empty() || line[0] == '#' || line.substr(0, 2) == "//") continue;
+
+    if (first) {
+      // ';' is never a decimal mark, so it wins over ','; plain whitespace otherwise.
+      sep = line.find(';') != std::string_view::npos   ? ';'
+            : line.find(',') != std::string_view::npos ? ','
+                                                       : '\0';
+    }
+    split(line, sep, fields);
+    if (fields.too_many) fail(line_no, "more than " + std::to_string(kMaxColumns) + " columns");
+
+    if (first) {
+      first = false;
+      std::size_t numeric = 0;
+      for (std::size_t k = 0; k < fields.n; ++k)
+        numeric += parseNumber(fields.f[k]).has_value();
+      if (numeric == 0) {
+        cols = columnsFromHeader(fields, line_no, name);
+        continue;
+      }
+      if (fields.n == 1 && sep == '\0') {
+        std::uint64_t v = 0;
+        const auto [p, ec] =
+            std::from_chars(fields.f[0].data(), fields.f[0].data() + fields.f[0].size(), v);
+        if (ec == std::errc() && p == fields.f[0].data() + fields.f[0].size()) {
+          pts_count = v;
+          continue;
+        }
+      }
+    }
+
+    if (fields.n < 3)
+      fail(line_no, "too few columns: " + std::to_string(fields.n) + " (x, y and z are needed)");
+    if (!cols) {
+      cols = columnsFromCount(fields.n);
+      first_data_line = line_no;
+    } else if (fields.n != cols->count) {
+      fail(line_no, "inconsistent column count: " + std::to_string(fields.n) + " columns, but " +
+                        (first_data_line ? "line " + std::to_string(first_data_line)
+                                         : std::string("the header")) +
+                        " has " + std::to_string(cols->count));
+    } else if (!first_data_line) {
+      first_data_line = line_no;
+    }
+
+    for (std::size_t k = 0; k < fields.n; ++k) {
+      // Every column must be a number, used or not: a stray word means a broken file.
+      const auto v = parseNumber(fields.f[k]);
+      if (!v) {
+        std::string problem =
+            "non-numeric field " + shown(fields.f[k]) + " in column " + std::to_string(k + 1);
+        if (sep == ';' && fields.f[k].find(',') != std::string_view::npos)
+          problem += " (decimal commas are not supported)";
+        fail(line_no, problem);
+      }
+      values[k] = *v;
+    }
+    const Eigen::Vector3d p(values[cols->xyz[0]], values[cols->xyz[1]], values[cols->xyz[2]]);
+    if (!p.allFinite()) fail(line_no, "non-finite coordinate (NaN or infinity)");
+    if (p.cwiseAbs().maxCoeff() > kMaxCoordinate) fail(line_no, "coordinate out of range");
+    builder.add(p);
+    ++n_points;
+    if (cols->intensity != Columns::npos) {
+      const double v = values[cols->intensity];
+      if (!std::isfinite(v)) fail(line_no, "non-finite intensity (NaN or infinity)");
+      intensity.push_back(static_cast<float>(v));
+    }
+    if (cols->rgb[0] != Columns::npos && rgb_ok) {
+      std::array<std::uint8_t, 3> c{};
+      for (std::size_t k = 0; k < 3; ++k) {
+        const double v = values[cols->rgb[k]];
+        if (isByte(v)) {
+          c[k] = static_cast<std::uint8_t>(v);
+        } else if (cols->rgb_named) {
+          fail(line_no,
+               "colour value " + shown(fields.f[cols->rgb[k]]) + " is not an integer 0..255");
+        } else {
+          rgb_ok = false;  // not colours after all
+        }
+      }
+      if (rgb_ok) {
+        rgb.push_back(c);
+      } else {
+        rgb.clear();
+        rgb.shrink_to_fit();
+      }
+    }
+  }
+
+  if (pts_count && *pts_count != n_points)
+    fail(line_no, "the point-count line says " + std::to_string(*pts_count) + " points, but " +
+                      std::to_string(n_points) + " follow");
+
+  PointCloud cloud = std::move(builder).finish();
+  cloud.intensity = std::move(intensity);
+  if (rgb_ok) cloud.rgb = std::move(rgb);
+  return cloud;
+}
+
+}  // namespace sw
