@@ -34,3 +34,16 @@ target_compile_definitions(shaftwatch_cli_tests PRIVATE
 add_dependencies(shaftwatch_cli_tests shaftwatch)
 shaftwatch_set_warnings(shaftwatch_cli_tests)
 gtest_discover_tests(shaftwatch_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+# Widget tests (QtTest), run under xvfb-run by scripts/test.
+if(SHAFTWATCH_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+  add_executable(shaftwatch_ui_tests ui/test_mainwindow.cpp support/TestSupport.cpp)
+  set_target_properties(shaftwatch_ui_tests PROPERTIES AUTOMOC ON)
+  target_include_directories(shaftwatch_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(shaftwatch_ui_tests PRIVATE shaftwatch_ui Qt6::Test)
+  target_compile_definitions(shaftwatch_ui_tests PRIVATE
+    SHAFTWATCH_REAL_DATA="${SHAFTWATCH_REAL_DATA}")
+  add_test(NAME ui.MainWindow COMMAND shaftwatch_ui_tests)
+  set_tests_properties(ui.MainWindow PROPERTIES LABELS ui)
+endif()

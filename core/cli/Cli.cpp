@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -80,8 +81,12 @@ bool wantsCommandLine(int argc, char** argv) {
   if (argc < 2) return false;
   const std::string first = argv[1];
   if (first == "--help" || first == "-h" || first == "--version" || first == "help") return true;
-  // Anything else not starting with '-' is a subcommand (known or not: an unknown one is a usage
-  // error, not a reason to open a window). Qt's own options (-platform ...) go to the GUI.
+  if (findCommand(first) != nullptr) return true;
+  // `shaftwatch REFERENCE [CURRENT]` opens the window on two campaign directories, and Qt's own
+  // options (-platform ...) go to the GUI. Any other word is an unknown command: a usage error,
+  // not a reason to open a window.
+  std::error_code ec;
+  if (std::filesystem::exists(first, ec)) return false;
   return first.empty() || first[0] != '-';
 }
 
