@@ -4,5 +4,4 @@
 #include "core/cli/Commands.h"
 
 namespace sw::cli {
-int runSimulate(const std::vector<std::string>&, Progress&) { throw std::runtime_error("wip"); }
 }  // namespace sw::cli

@@ -217,7 +217,9 @@ PointCloud parseLas(std::span<const std::byte> bytes, const std::string& name,
   // The centre of the data, rounded to whole metres. Not the header offset or bounds: many
   // writers leave the offset at 0 for UTM data, and bounds can be stale. The centre keeps every
   // relative coordinate as small as possible, so the floats lose the least.
-  cloud.origin = options.origin.value_or((0.5 * (min_abs + max_abs)).array().round().matrix());
+  // (+ 0.0 turns a rounded -0 into 0.)
+  cloud.origin =
+      options.origin.value_or(((0.5 * (min_abs + max_abs)).array().round() + 0.0).matrix());
   const double reach = std::max((max_abs - cloud.origin).cwiseAbs().maxCoeff(),
                                 (min_abs - cloud.origin).cwiseAbs().maxCoeff());
   if (!min_abs.allFinite() || !max_abs.allFinite() ||

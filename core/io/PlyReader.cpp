@@ -10,8 +10,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
-#include <limits>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -378,8 +376,15 @@ class VertexSink {
     if (p.cwiseAbs().maxCoeff() > kMaxCoordinate)
       throw InputError(name_, where, "coordinate out of range in vertex " + std::to_string(index));
     builder_.add(file_origin_ + p);
-    if (layout_.has_intensity)
-      intensity_.push_back(static_cast<float>(v[static_cast<std::size_t>(Role::Intensity)]));
+    if (layout_.has_intensity) {
+      const double x = v[static_cast<std::size_t>(Role::Intensity)];
+      // NaN would poison every min/max a display takes over intensities.
+      if (!std::isfinite(static_cast<float>(x)))
+        throw InputError(
+            name_, where,
+            "non-finite intensity (or too large for a float) in vertex " + std::to_string(index));
+      intensity_.push_back(static_cast<float>(x));
+    }
     if (layout_.has_rgb) {
       std::array<std::uint8_t, 3> c{};
       for (std::size_t k = 0; k < 3; ++k) {
@@ -444,10 +449,9 @@ bool skipList(ByteCursor& c, const Property& p, std::endian order) {
   if (c.remaining() < sizeOf(p.count_type)) return false;
   const double n = readScalar(c, p.count_type, order);
   if (n < 0) c.fail(c.offset() - sizeOf(p.count_type), "negative list length in " + shown(p.name));
-  // n < 2^64 and the item size is at most 8, so compare by division to avoid overflow.
-  const auto items = static_cast<std::uint64_t>(n);
-  if (items > c.remaining() / sizeOf(p.type)) return false;
-  c.skip(static_cast<std::size_t>(items) * sizeOf(p.type), "list items");
+  // Compared as double first: a uint64 count near 2^64 does not convert back to an integer.
+  if (n > static_cast<double>(c.remaining() / sizeOf(p.type))) return false;
+  c.skip(static_cast<std::size_t>(n) * sizeOf(p.type), "list items");
   return true;
 }
 
@@ -534,8 +538,8 @@ void readAsciiVertices(LineReader& lines, const Element& v, VertexSink& sink,
   const auto fail = [&](std::uint64_t line, const std::string& problem) {
     throw InputError(name, InputLocation::atLine(line), problem);
   };
-  // Each value needs at least a digit and a separator.
-  const std::uint64_t max_fit = lines.remaining() / (2 * v.properties.size());
+  // Each value needs at least a digit and a separator (the last line may lack its newline).
+  const std::uint64_t max_fit = (lines.remaining() + 1) / (2 * v.properties.size());
   if (v.count > max_fit)
     fail(lines.nextLine(), "the header declares " + std::to_string(v.count) +
                                " vertices, but the remaining " + std::to_string(lines.remaining()) +
@@ -548,16 +552,18 @@ void readAsciiVertices(LineReader& lines, const Element& v, VertexSink& sink,
       fail(lines.line(), "file ends after " + std::to_string(i) + " of " + std::to_string(v.count) +
                              " declared vertices");
     Tokens tokens(line);
-    const auto number = [&](const std::string& what) {
+    // `item` says whether the value is an item of the list property p rather than p itself.
+    const auto number = [&](const Property& p, bool item) {
+      const auto what = [&] { return (item ? "an item of list " : "") + shown(p.name); };
       if (!tokens.next(tok))
         fail(lines.line(),
-             "too few values for vertex " + std::to_string(i) + " (missing " + what + ")");
+             "too few values for vertex " + std::to_string(i) + " (missing " + what() + ")");
       const auto x = parseDouble(tok);
-      if (!x) fail(lines.line(), "non-numeric value " + shown(tok) + " for " + what);
+      if (!x) fail(lines.line(), "non-numeric value " + shown(tok) + " for " + what());
       return *x;
     };
     for (const Property& p : v.properties) {
-      const double x = number(shown(p.name));
+      const double x = number(p, false);
       if (!p.is_list) {
         values[static_cast<std::size_t>(p.role)] = x;
         continue;
@@ -566,7 +572,7 @@ void readAsciiVertices(LineReader& lines, const Element& v, VertexSink& sink,
         fail(lines.line(), "list length " + shown(tok) + " is not a non-negative integer");
       // Bounded by the tokens on this line: number() fails when they run out.
       for (double k = 0; k < x; ++k)
-        number("an item of list " + shown(p.name));
+        number(p, true);
     }
     if (tokens.next(tok))
       fail(lines.line(), "more values than the header declares for a vertex (" + shown(tok) +

@@ -25,8 +25,8 @@ struct Tiff3DCamera {
   int index = 0;
   PinholeIntrinsics intrinsics;
   Pose T_rig_camera = Pose::Identity();
-  std::vector<float> depth_m;        // width*height, row-major; 0 or NaN = no measurement
-  std::vector<std::uint8_t> rgb;     // width*height*3, or empty when written without colour
+  std::vector<float> depth_m;     // width*height, row-major; 0 or NaN = no measurement
+  std::vector<std::uint8_t> rgb;  // width*height*3, or empty when written without colour
 
   float depthAt(int u, int v) const {
     return depth_m[static_cast<std::size_t>(v) * static_cast<std::size_t>(intrinsics.width) +

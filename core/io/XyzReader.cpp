@@ -169,136 +169,159 @@ Columns columnsFromCount(std::size_t n) {
   return c;
 }
 
+// One pass over the text. The first content line may be a header or a PTS point count, and it
+// fixes the separator; every later line must have the same number of columns.
+class XyzParser {
+ public:
+  XyzParser(std::string_view text, const std::string& name, const CloudReadOptions& options)
+      : text_(text),
+        name_(name),
+        builder_(options.origin ? PointCloudBuilder(*options.origin) : PointCloudBuilder()) {}
+
+  PointCloud parse() {
+    if (text_.substr(0, 3) == "\xEF\xBB\xBF") text_.remove_prefix(3);  // UTF-8 byte order mark
+    std::size_t pos = 0;
+    while (pos < text_.size()) {
+      const std::size_t nl = text_.find('\n', pos);
+      const std::size_t end = nl == std::string_view::npos ? text_.size() : nl;
+      const std::string_view line = trim(text_.substr(pos, end - pos));
+      pos = nl == std::string_view::npos ? text_.size() : nl + 1;
+      ++line_no_;
+      if (line.empty() || line[0] == '#' || line.substr(0, 2) == "//") continue;
+      if (first_) {
+        first_ = false;
+        // ';' is never a decimal mark, so it wins over ','; plain whitespace otherwise.
+        sep_ = line.find(';') != std::string_view::npos   ? ';'
+               : line.find(',') != std::string_view::npos ? ','
+                                                          : '\0';
+        splitLine(line);
+        if (headerOrCount()) continue;
+      } else {
+        splitLine(line);
+      }
+      dataLine();
+    }
+    if (pts_count_ && *pts_count_ != n_points_)
+      fail("the point-count line says " + std::to_string(*pts_count_) + " points, but " +
+           std::to_string(n_points_) + " follow");
+    PointCloud cloud = std::move(builder_).finish();
+    cloud.intensity = std::move(intensity_);
+    if (rgb_ok_) cloud.rgb = std::move(rgb_);
+    return cloud;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw InputError(name_, InputLocation::atLine(line_no_), problem);
+  }
+
+  void splitLine(std::string_view line) {
+    split(line, sep_, fields_);
+    if (fields_.too_many) fail("more than " + std::to_string(kMaxColumns) + " columns");
+  }
+
+  // True when the first content line is a header (no field is a number) or a PTS point count.
+  bool headerOrCount() {
+    std::size_t numeric = 0;
+    for (std::size_t k = 0; k < fields_.n; ++k)
+      numeric += parseNumber(fields_.f[k]).has_value();
+    if (numeric == 0) {
+      cols_ = columnsFromHeader(fields_, line_no_, name_);
+      return true;
+    }
+    if (fields_.n == 1 && sep_ == '\0') {
+      const std::string_view f = fields_.f[0];
+      std::uint64_t v = 0;
+      const auto [p, ec] = std::from_chars(f.data(), f.data() + f.size(), v);
+      if (ec == std::errc() && p == f.data() + f.size()) {
+        pts_count_ = v;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  void dataLine() {
+    if (fields_.n < 3)
+      fail("too few columns: " + std::to_string(fields_.n) + " (x, y and z are needed)");
+    if (!cols_) {
+      cols_ = columnsFromCount(fields_.n);
+      first_data_line_ = line_no_;
+    } else if (fields_.n != cols_->count) {
+      fail("inconsistent column count: " + std::to_string(fields_.n) + " columns, but " +
+           (first_data_line_ ? "line " + std::to_string(first_data_line_)
+                             : std::string("the header")) +
+           " has " + std::to_string(cols_->count));
+    } else if (!first_data_line_) {
+      first_data_line_ = line_no_;
+    }
+    for (std::size_t k = 0; k < fields_.n; ++k) {
+      // Every column must be a number, used or not: a stray word means a broken file.
+      const auto v = parseNumber(fields_.f[k]);
+      if (!v) {
+        std::string problem =
+            "non-numeric field " + shown(fields_.f[k]) + " in column " + std::to_string(k + 1);
+        if (sep_ == ';' && fields_.f[k].find(',') != std::string_view::npos)
+          problem += " (decimal commas are not supported)";
+        fail(problem);
+      }
+      values_[k] = *v;
+    }
+    const Columns& c = *cols_;
+    const Eigen::Vector3d p(values_[c.xyz[0]], values_[c.xyz[1]], values_[c.xyz[2]]);
+    if (!p.allFinite()) fail("non-finite coordinate (NaN or infinity)");
+    if (p.cwiseAbs().maxCoeff() > kMaxCoordinate) fail("coordinate out of range");
+    builder_.add(p);
+    ++n_points_;
+    if (c.intensity != Columns::npos) {
+      const auto v = static_cast<float>(values_[c.intensity]);
+      if (!std::isfinite(v)) fail("non-finite intensity (NaN, infinity or too large for a float)");
+      intensity_.push_back(v);
+    }
+    if (c.rgb[0] != Columns::npos && rgb_ok_) colour();
+  }
+
+  void colour() {
+    const Columns& c = *cols_;
+    std::array<std::uint8_t, 3> rgb{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double v = values_[c.rgb[k]];
+      if (isByte(v)) {
+        rgb[k] = static_cast<std::uint8_t>(v);
+      } else if (c.rgb_named) {
+        fail("colour value " + shown(fields_.f[c.rgb[k]]) + " is not an integer 0..255");
+      } else {  // not colours after all
+        rgb_ok_ = false;
+        rgb_.clear();
+        rgb_.shrink_to_fit();
+        return;
+      }
+    }
+    rgb_.push_back(rgb);
+  }
+
+  std::string_view text_;
+  const std::string& name_;
+  PointCloudBuilder builder_;
+  std::vector<float> intensity_;
+  std::vector<std::array<std::uint8_t, 3>> rgb_;
+  bool rgb_ok_ = true;  // every line so far has 0..255 integers in the colour columns
+
+  char sep_ = '\0';
+  bool first_ = true;  // no content line seen yet
+  std::optional<Columns> cols_;
+  std::optional<std::uint64_t> pts_count_;  // from a Leica PTS point-count line
+  std::uint64_t line_no_ = 0, first_data_line_ = 0, n_points_ = 0;
+  Fields fields_;
+  std::array<double, kMaxColumns> values_{};
+};
+
 }  // namespace
 
 PointCloud parseXyz(std::span<const std::byte> bytes, const std::string& name,
                     const CloudReadOptions& options) {
-  std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 byte order mark
-
-  const auto fail = [&](std::uint64_t line, const std::string& problem) {
-    throw InputError(name, InputLocation::atLine(line), problem);
-  };
-
-  PointCloudBuilder builder =
-      options.origin ? PointCloudBuilder(*options.origin) : PointCloudBuilder();
-  std::vector<float> intensity;
-  std::vector<std::array<std::uint8_t, 3>> rgb;
-  bool rgb_ok = true;  // every line so far has 0..255 integers in the colour columns
-
-  char sep = 0;
-  bool first = true;  // the next content line is the first one (header or PTS count allowed)
-  std::optional<Columns> cols;
-  std::optional<std::uint64_t> pts_count;  // a Leica PTS point-count line
-  std::uint64_t first_data_line = 0, n_points = 0;
-  Fields fields;
-  std::array<double, kMaxColumns> values{};
-
-  std::size_t pos = 0;
-  std::uint64_t line_no = 0;
-  while (pos < text.size()) {
-    const std::size_t nl = text.find('\n', pos);
-    const std::size_t end = nl == std::string_view::npos ? text.size() : nl;
-    const std::string_view line = trim(text.substr(pos, end - pos));
-    pos = nl == std::string_view::npos ? text.size() : nl + 1;
-    ++line_no;
-    if (line.empty() || line[0] == '#' || line.substr(0, 2) == "//") continue;
-
-    if (first) {
-      // ';' is never a decimal mark, so it wins over ','; plain whitespace otherwise.
-      sep = line.find(';') != std::string_view::npos   ? ';'
-            : line.find(',') != std::string_view::npos ? ','
-                                                       : '\0';
-    }
-    split(line, sep, fields);
-    if (fields.too_many) fail(line_no, "more than " + std::to_string(kMaxColumns) + " columns");
-
-    if (first) {
-      first = false;
-      std::size_t numeric = 0;
-      for (std::size_t k = 0; k < fields.n; ++k)
-        numeric += parseNumber(fields.f[k]).has_value();
-      if (numeric == 0) {
-        cols = columnsFromHeader(fields, line_no, name);
-        continue;
-      }
-      if (fields.n == 1 && sep == '\0') {
-        std::uint64_t v = 0;
-        const auto [p, ec] =
-            std::from_chars(fields.f[0].data(), fields.f[0].data() + fields.f[0].size(), v);
-        if (ec == std::errc() && p == fields.f[0].data() + fields.f[0].size()) {
-          pts_count = v;
-          continue;
-        }
-      }
-    }
-
-    if (fields.n < 3)
-      fail(line_no, "too few columns: " + std::to_string(fields.n) + " (x, y and z are needed)");
-    if (!cols) {
-      cols = columnsFromCount(fields.n);
-      first_data_line = line_no;
-    } else if (fields.n != cols->count) {
-      fail(line_no, "inconsistent column count: " + std::to_string(fields.n) + " columns, but " +
-                        (first_data_line ? "line " + std::to_string(first_data_line)
-                                         : std::string("the header")) +
-                        " has " + std::to_string(cols->count));
-    } else if (!first_data_line) {
-      first_data_line = line_no;
-    }
-
-    for (std::size_t k = 0; k < fields.n; ++k) {
-      // Every column must be a number, used or not: a stray word means a broken file.
-      const auto v = parseNumber(fields.f[k]);
-      if (!v) {
-        std::string problem =
-            "non-numeric field " + shown(fields.f[k]) + " in column " + std::to_string(k + 1);
-        if (sep == ';' && fields.f[k].find(',') != std::string_view::npos)
-          problem += " (decimal commas are not supported)";
-        fail(line_no, problem);
-      }
-      values[k] = *v;
-    }
-    const Eigen::Vector3d p(values[cols->xyz[0]], values[cols->xyz[1]], values[cols->xyz[2]]);
-    if (!p.allFinite()) fail(line_no, "non-finite coordinate (NaN or infinity)");
-    if (p.cwiseAbs().maxCoeff() > kMaxCoordinate) fail(line_no, "coordinate out of range");
-    builder.add(p);
-    ++n_points;
-    if (cols->intensity != Columns::npos) {
-      const double v = values[cols->intensity];
-      if (!std::isfinite(v)) fail(line_no, "non-finite intensity (NaN or infinity)");
-      intensity.push_back(static_cast<float>(v));
-    }
-    if (cols->rgb[0] != Columns::npos && rgb_ok) {
-      std::array<std::uint8_t, 3> c{};
-      for (std::size_t k = 0; k < 3; ++k) {
-        const double v = values[cols->rgb[k]];
-        if (isByte(v)) {
-          c[k] = static_cast<std::uint8_t>(v);
-        } else if (cols->rgb_named) {
-          fail(line_no,
-               "colour value " + shown(fields.f[cols->rgb[k]]) + " is not an integer 0..255");
-        } else {
-          rgb_ok = false;  // not colours after all
-        }
-      }
-      if (rgb_ok) {
-        rgb.push_back(c);
-      } else {
-        rgb.clear();
-        rgb.shrink_to_fit();
-      }
-    }
-  }
-
-  if (pts_count && *pts_count != n_points)
-    fail(line_no, "the point-count line says " + std::to_string(*pts_count) + " points, but " +
-                      std::to_string(n_points) + " follow");
-
-  PointCloud cloud = std::move(builder).finish();
-  cloud.intensity = std::move(intensity);
-  if (rgb_ok) cloud.rgb = std::move(rgb);
-  return cloud;
+  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  return XyzParser(text, name, options).parse();
 }
 
 }  // namespace sw
