@@ -168,14 +168,35 @@ ImportCloudResult sliceCloud(const PointCloud& cloud, const ImportCloudConfig& c
     fit_progress.add();
   });
 
-  std::vector<std::size_t> valid;
+  // Slices too sparse for a fit keep their points: their axis point is interpolated between the
+  // nearest fitted slices (or carried along the axis beyond the last one), so nothing is lost.
+  std::vector<std::size_t> fitted;
+  for (std::size_t k = 0; k < n_slices; ++k)
+    if (centre[k]) fitted.push_back(k);
+  if (fitted.empty()) throw UsageError("no slice holds enough points to place a shaft axis");
+  std::vector<std::size_t> valid;  // slices that become frames: every slice with points
+  std::vector<char> interpolated(n_slices, 0);
+  std::size_t next_fit = 0;
   for (std::size_t k = 0; k < n_slices; ++k) {
-    if (centre[k])
-      valid.push_back(k);
-    else if (start[k + 1] > start[k])
-      ++result.skipped_slices;
+    while (next_fit < fitted.size() && fitted[next_fit] < k) ++next_fit;
+    if (start[k + 1] == start[k]) continue;
+    valid.push_back(k);
+    if (centre[k]) continue;
+    const bool has_prev = next_fit > 0, has_next = next_fit < fitted.size();
+    const auto shift = [&](std::size_t from) {
+      return *centre[from] + down * config.slice_height_m *
+                                 (static_cast<double>(k) - static_cast<double>(from));
+    };
+    if (has_prev && has_next) {
+      const std::size_t a = fitted[next_fit - 1], b = fitted[next_fit];
+      const double t = static_cast<double>(k - a) / static_cast<double>(b - a);
+      centre[k] = (1 - t) * *centre[a] + t * *centre[b];
+    } else {
+      centre[k] = shift(has_prev ? fitted[next_fit - 1] : fitted[next_fit]);
+    }
+    interpolated[k] = 1;
+    ++result.interpolated_slices;
   }
-  if (valid.empty()) throw UsageError("no slice holds enough points to place a shaft axis");
 
   // Local axis direction from the neighbouring axis points (two slices either side), so the
   // sensor frame follows inclination and meander.
@@ -195,6 +216,7 @@ ImportCloudResult sliceCloud(const PointCloud& cloud, const ImportCloudConfig& c
     T_rel_sensor.translation() = *centre[k];
     ImportedSlice& slice = result.slices[j];
     slice.radius_m = radius[k];
+    slice.axis_interpolated = interpolated[k] != 0;
     slice.T_world_sensor = T_rel_sensor;
     slice.T_world_sensor.translation() += cloud.origin;
     const Pose T_sensor_rel = T_rel_sensor.inverse();
@@ -221,7 +243,7 @@ Campaign writeImportedCampaign(const ImportCloudResult& result, const std::strin
   c.sensor = SensorModel::Points;
   c.sensor_extra["import"] = {{"source", source_name},
                               {"slice_height_m", config.slice_height_m},
-                              {"skipped_slices", result.skipped_slices}};
+                              {"interpolated_slices", result.interpolated_slices}};
   c.frames.resize(result.slices.size());
   ProgressCounter counter(progress, "writing frames", result.slices.size());
   tbb::parallel_for(std::size_t{0}, result.slices.size(), [&](std::size_t i) {
@@ -231,7 +253,10 @@ Campaign writeImportedCampaign(const ImportCloudResult& result, const std::strin
     writePly(staged.path() / name, result.slices[i].points_sensor);
     c.frames[i].file = name;
     c.frames[i].T_world_sensor = result.slices[i].T_world_sensor;
-    c.frames[i].extra["axis_radius_m"] = result.slices[i].radius_m;
+    if (result.slices[i].axis_interpolated)
+      c.frames[i].extra["axis_interpolated"] = true;
+    else
+      c.frames[i].extra["axis_radius_m"] = result.slices[i].radius_m;
     counter.add();
   });
   saveCampaign(c, staged.path());

@@ -14,7 +14,7 @@ int runImportCloud(const std::vector<std::string>& args, Progress& progress) {
   const Args a(args,
                {{"--out", "DIR", "campaign directory to write"},
                 {"--slice-height", "M", "slice height along the shaft axis, metres (0.5)"},
-                {"--min-points", "N", "slices with fewer points are skipped (50)"}},
+                {"--min-points", "N", "sparser slices get an interpolated axis point (50)"}},
                1, 1);
   ImportCloudConfig config;
   config.slice_height_m = a.number("--slice-height", config.slice_height_m, 0.01, 100.0);
@@ -35,9 +35,10 @@ int runImportCloud(const std::vector<std::string>& args, Progress& progress) {
               out.string().c_str());
   std::printf("  %zu slices of %.3f m along %.2f m of shaft axis (inclined %.2f deg from vertical)\n",
               result.slices.size(), config.slice_height_m, result.length_m, tilt_deg);
-  if (result.skipped_slices > 0)
-    std::printf("  warning: %zu slice(s) skipped, fewer than %zu points to place the axis\n",
-                result.skipped_slices, config.min_points_per_slice);
+  if (result.interpolated_slices > 0)
+    std::printf(
+        "  note: %zu slice(s) had fewer than %zu points; their axis point is interpolated\n",
+        result.interpolated_slices, config.min_points_per_slice);
   return 0;
 }
 

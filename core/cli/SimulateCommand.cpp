@@ -22,10 +22,11 @@ std::string withThousands(std::size_t n) {
 }
 
 void printCampaign(const char* label, const sim::CampaignSummary& c) {
-  std::printf("  %-10s %zu frames, %s points; drift at the bottom %.2f m lateral, %.2f m along "
-              "the axis, %.2f deg yaw\n",
-              label, c.frames, withThousands(c.points).c_str(), c.drift_at_bottom.lateral_m,
-              c.drift_at_bottom.along_m, c.drift_at_bottom.yaw_deg);
+  std::printf(
+      "  %-10s %zu frames, %s points; drift at the bottom %.2f m lateral, %.2f m along "
+      "the axis, %.2f deg yaw\n",
+      label, c.frames, withThousands(c.points).c_str(), c.drift_at_bottom.lateral_m,
+      c.drift_at_bottom.along_m, c.drift_at_bottom.yaw_deg);
 }
 
 }  // namespace
@@ -51,8 +52,8 @@ int runSimulate(const std::vector<std::string>& args, Progress& progress) {
   const sim::SimulationSummary s = sim::simulate(config, out, progress, config_name);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("simulated preset %s (seed %ld, sensor %s) into %s in %.1f s\n", preset.c_str(),
-              seed, sim::toString(config.sensor), out.c_str(), seconds);
+  std::printf("simulated preset %s (seed %ld, sensor %s) into %s in %.1f s\n", preset.c_str(), seed,
+              sim::toString(config.sensor), out.c_str(), seconds);
   char shape[64];
   if (config.shape == sim::ShaftShape::Circle)
     std::snprintf(shape, sizeof shape, "circular, radius %.2f m", config.radius_m);

@@ -20,7 +20,8 @@ enum class CloudFormat { Ply, Pcd, Xyz, Las };
 
 struct CloudReadOptions {
   // Absolute coordinates are stored relative to this origin. Unset: the reader picks one from
-  // the data (the first point rounded to metres, or the LAS header offset).
+  // the data (the first point rounded to metres; for LAS, the centre of the data rounded to
+  // metres, since many writers leave the header offset at 0 for UTM data).
   std::optional<Eigen::Vector3d> origin;
 };
 

@@ -123,15 +123,13 @@ tmsize_t memoryWrite(thandle_t h, void* buf, tmsize_t n) {
 
 toff_t memorySeek(thandle_t h, toff_t off, int whence) {
   MemoryFile& f = memoryFile(h);
-  // libtiff passes signed offsets for SEEK_CUR and SEEK_END through the unsigned toff_t.
-  const auto delta = static_cast<std::int64_t>(off);
-  std::int64_t base = 0;
-  if (whence == SEEK_CUR) base = static_cast<std::int64_t>(f.pos);
-  if (whence == SEEK_END) base = static_cast<std::int64_t>(f.size());
   if (whence == SEEK_SET) {
     f.pos = off;
     return f.pos;
   }
+  // libtiff passes signed offsets for SEEK_CUR and SEEK_END through the unsigned toff_t.
+  const auto delta = static_cast<std::int64_t>(off);
+  const auto base = static_cast<std::int64_t>(whence == SEEK_CUR ? f.pos : f.size());
   if ((delta < 0 && -delta > base) ||
       (delta > 0 && delta > std::numeric_limits<std::int64_t>::max() - base))
     return static_cast<toff_t>(-1);

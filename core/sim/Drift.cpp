@@ -12,7 +12,9 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-Eigen::Matrix3d rotZ(double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).matrix(); }
+Eigen::Matrix3d rotZ(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).matrix();
+}
 
 // The rotation that tilts +z onto the axis tangent (the smallest such rotation).
 Eigen::Matrix3d tiltTo(const Eigen::Vector3d& up) {
@@ -71,8 +73,8 @@ Trajectory makeTrajectory(const SimConfig& c, const ShaftAxis& axis, CampaignRol
     yaw_drift += 2 * p.yaw_drift_deg_per_m * kDeg * step * u_yaw;
 
     Pose E = Pose::Identity();
-    E.translation() = T.translation() + p.initial_offset_m + lateral * lateral_dir -
-                      along * axis.tangentUp(z);
+    E.translation() =
+        T.translation() + p.initial_offset_m + lateral * lateral_dir - along * axis.tangentUp(z);
     E.linear() = rotZ(p.initial_yaw_deg * kDeg + yaw_drift) *
                  Eigen::AngleAxisd(n_roll, Eigen::Vector3d::UnitX()).matrix() *
                  Eigen::AngleAxisd(n_pitch, Eigen::Vector3d::UnitY()).matrix() * T.linear();

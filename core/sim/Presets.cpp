@@ -89,8 +89,7 @@ SimConfig survey122(std::uint64_t seed) {
       wall(ChangeType::Bulge, 47.5, 300, 0.5, 0.5, 0.06),
       bunton(ChangeType::FallenBlock, 14, 0, 0),
       wall(ChangeType::Spall, 66.0, 110, 0.4, 0.4, 0.05),
-      wall(ChangeType::Bulge, levelDepth(c, 20) + 0.45, eastBuntonNorthEnd(c) + 6, 0.3, 0.3,
-           0.035),
+      wall(ChangeType::Bulge, levelDepth(c, 20) + 0.45, eastBuntonNorthEnd(c) + 6, 0.3, 0.3, 0.035),
       wall(ChangeType::Spall, 97.0, 160, 0.3, 0.3, 0.03),
       bunton(ChangeType::MissingBunton, 27, 1, 1),
   };
@@ -157,7 +156,9 @@ SimConfig rect60(std::uint64_t seed) {
 
 }  // namespace
 
-std::vector<std::string> presetNames() { return {"demo", "survey122", "nochange", "deep1000", "rect60"}; }
+std::vector<std::string> presetNames() {
+  return {"demo", "survey122", "nochange", "deep1000", "rect60"};
+}
 
 SimConfig presetConfig(const std::string& name, std::uint64_t seed) {
   if (name == "demo") return demo(seed);
@@ -166,7 +167,8 @@ SimConfig presetConfig(const std::string& name, std::uint64_t seed) {
   if (name == "deep1000") return deep1000(seed);
   if (name == "rect60") return rect60(seed);
   std::string list;
-  for (const std::string& n : presetNames()) list += (list.empty() ? "" : ", ") + n;
+  for (const std::string& n : presetNames())
+    list += (list.empty() ? "" : ", ") + n;
   throw UsageError("unknown preset '" + name + "' (presets: " + list + ")");
 }
 

@@ -28,8 +28,7 @@ inline std::uint64_t hashSeed(std::uint64_t a, std::uint64_t b) {
 inline std::uint64_t hashSeed(std::uint64_t a, std::uint64_t b, std::uint64_t c) {
   return hashSeed(hashSeed(a, b), c);
 }
-inline std::uint64_t hashSeed(std::uint64_t a, std::uint64_t b, std::uint64_t c,
-                              std::uint64_t d) {
+inline std::uint64_t hashSeed(std::uint64_t a, std::uint64_t b, std::uint64_t c, std::uint64_t d) {
   return hashSeed(hashSeed(a, b, c), d);
 }
 

@@ -1,16 +1,55 @@
 #include "core/sim/Scene.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sw::sim {
+namespace {
 
-Scene::Scene(Wall wall, std::vector<Solid> solids) : wall_(std::move(wall)), solids_(std::move(solids)) {
-  std::stable_sort(solids_.begin(), solids_.end(),
-                   [](const Solid& a, const Solid& b) { return a.z_min < b.z_min; });
-  z_min_.reserve(solids_.size());
+constexpr double kCell = 0.5;  // metres of height per cell of the solid index
+
+}  // namespace
+
+Scene::Scene(Wall wall, std::vector<Solid> solids)
+    : wall_(std::move(wall)), solids_(std::move(solids)) {
+  if (solids_.empty()) return;
+  double z_lo = solids_[0].z_min, z_hi = solids_[0].z_max;
   for (const Solid& s : solids_) {
-    z_min_.push_back(s.z_min);
-    max_z_span_ = std::max(max_z_span_, s.z_max - s.z_min);
+    z_lo = std::min(z_lo, s.z_min);
+    z_hi = std::max(z_hi, s.z_max);
+  }
+  z_base_ = std::floor(z_lo / kCell) * kCell;
+  const auto cells = static_cast<std::size_t>(std::floor((z_hi - z_base_) / kCell)) + 1;
+  auto cellOf = [&](double z) {
+    return std::min(cells - 1, static_cast<std::size_t>(std::max(0.0, (z - z_base_) / kCell)));
+  };
+  std::vector<std::uint32_t> count(cells + 1, 0);
+  for (const Solid& s : solids_)
+    for (std::size_t c = cellOf(s.z_min); c <= cellOf(s.z_max); ++c)
+      ++count[c + 1];
+  for (std::size_t c = 0; c < cells; ++c)
+    count[c + 1] += count[c];
+  cell_start_ = count;
+  cell_solids_.resize(count.back());
+  for (std::uint32_t i = 0; i < solids_.size(); ++i)
+    for (std::size_t c = cellOf(solids_[i].z_min); c <= cellOf(solids_[i].z_max); ++c)
+      cell_solids_[count[c]++] = i;
+}
+
+void Scene::candidates(double z0, double z1, std::vector<std::uint32_t>& out) const {
+  out.clear();
+  if (cell_start_.empty()) return;
+  const double cells = static_cast<double>(cell_start_.size() - 1);
+  const double c0 = std::floor((z0 - z_base_) / kCell), c1 = std::floor((z1 - z_base_) / kCell);
+  if (c1 < 0 || c0 >= cells) return;
+  const auto first = static_cast<std::size_t>(std::max(0.0, c0));
+  const auto last = static_cast<std::size_t>(std::min(cells - 1, c1));
+  for (std::size_t c = first; c <= last; ++c)
+    out.insert(out.end(), cell_solids_.begin() + cell_start_[c],
+               cell_solids_.begin() + cell_start_[c + 1]);
+  if (last > first) {
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
   }
 }
 
@@ -25,20 +64,16 @@ std::optional<RayHit> Scene::castRay(const Eigen::Vector3d& origin, const Eigen:
     best = RayHit{*t, Eigen::Vector3d::Zero(), Material::Rock, -1};
     limit = *t;
   }
-  // Only solids whose z range overlaps the ray segment [0, limit] can be hit first.
-  const double z0 = std::min(origin.z(), origin.z() + limit * dir.z());
-  const double z1 = std::max(origin.z(), origin.z() + limit * dir.z());
-  const auto first = std::lower_bound(z_min_.begin(), z_min_.end(), z0 - max_z_span_);
-  const auto last = std::upper_bound(z_min_.begin(), z_min_.end(), z1);
-  for (auto it = first; it != last; ++it) {
-    const auto i = static_cast<std::size_t>(it - z_min_.begin());
-    const Solid& s = solids_[i];
-    if (s.z_max < z0) continue;
+  // Only solids whose height range overlaps the ray segment [0, limit] can be hit first.
+  thread_local std::vector<std::uint32_t> ids;
+  candidates(std::min(origin.z(), origin.z() + limit * dir.z()),
+             std::max(origin.z(), origin.z() + limit * dir.z()), ids);
+  for (const std::uint32_t i : ids) {
     Eigen::Vector3d n;
-    if (const auto t = s.intersect(origin, dir, limit, &n)) {
+    if (const auto t = solids_[i].intersect(origin, dir, limit, &n)) {
       if (*t < limit) {
         limit = *t;
-        best = RayHit{*t, n, s.material, static_cast<int>(i)};
+        best = RayHit{*t, n, solids_[i].material, static_cast<int>(i)};
       }
     }
   }
@@ -48,12 +83,10 @@ std::optional<RayHit> Scene::castRay(const Eigen::Vector3d& origin, const Eigen:
 
 bool Scene::isFree(const Eigen::Vector3d& p) const {
   if (wall_.implicit(p) >= 0) return false;
-  const auto last = std::upper_bound(z_min_.begin(), z_min_.end(), p.z());
-  for (auto it = std::lower_bound(z_min_.begin(), z_min_.end(), p.z() - max_z_span_);
-       it != last; ++it) {
-    const Solid& s = solids_[static_cast<std::size_t>(it - z_min_.begin())];
-    if (s.z_max >= p.z() && s.contains(p)) return false;
-  }
+  thread_local std::vector<std::uint32_t> ids;
+  candidates(p.z(), p.z(), ids);
+  for (const std::uint32_t i : ids)
+    if (solids_[i].contains(p)) return false;
   return true;
 }
 

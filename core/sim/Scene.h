@@ -4,6 +4,7 @@
 // simulation differ only by the changes.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -13,7 +14,7 @@
 namespace sw::sim {
 
 struct RayHit {
-  double t = 0;  // metres along the ray
+  double t = 0;                                      // metres along the ray
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // outward unit surface normal, world
   Material material = Material::Rock;
   int solid = -1;  // index into solids(), -1 for the wall
@@ -35,10 +36,16 @@ class Scene {
   const std::vector<Solid>& solids() const { return solids_; }
 
  private:
+  // The solids overlapping a height range, each once, in index order.
+  void candidates(double z0, double z1, std::vector<std::uint32_t>& out) const;
+
   Wall wall_;
-  std::vector<Solid> solids_;  // sorted by z_min
-  std::vector<double> z_min_;  // solids_[i].z_min, for the binary search
-  double max_z_span_ = 0;
+  std::vector<Solid> solids_;
+  // Solids by height: cell k covers [z_base_ + k * kCell, z_base_ + (k + 1) * kCell) and lists
+  // (CSR) the solids whose z range overlaps it.
+  double z_base_ = 0;
+  std::vector<std::uint32_t> cell_start_;
+  std::vector<std::uint32_t> cell_solids_;
 };
 
 }  // namespace sw::sim

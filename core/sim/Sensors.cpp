@@ -97,8 +97,8 @@ std::vector<Eigen::Vector3d> profilerRayDirections(const SimConfig& c, Rng& rng)
 }
 
 PointCloud scanCloud(const Scene& scene, const Pose& T_world_sensor,
-                     const std::vector<Eigen::Vector3d>& dirs_sensor,
-                     const MeasurementModel& model, Rng& rng) {
+                     const std::vector<Eigen::Vector3d>& dirs_sensor, const MeasurementModel& model,
+                     Rng& rng) {
   PointCloud cloud;
   cloud.points.reserve(dirs_sensor.size());
   const Eigen::Vector3d origin = T_world_sensor.translation();

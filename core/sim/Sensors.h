@@ -37,7 +37,7 @@ struct MeasurementModel {
 struct RayMeasurement {
   bool valid = false;
   double range = 0;
-  RayHit hit;       // the true hit (when there was one)
+  RayHit hit;  // the true hit (when there was one)
   bool hit_found = false;
 };
 RayMeasurement measureRay(const Scene& scene, const Eigen::Vector3d& origin_world,
@@ -50,8 +50,8 @@ std::vector<Eigen::Vector3d> profilerRayDirections(const SimConfig& c, Rng& rng)
 
 // Casts `dirs_sensor` from T_world_sensor; returns the measured points in the sensor frame.
 PointCloud scanCloud(const Scene& scene, const Pose& T_world_sensor,
-                     const std::vector<Eigen::Vector3d>& dirs_sensor,
-                     const MeasurementModel& model, Rng& rng);
+                     const std::vector<Eigen::Vector3d>& dirs_sensor, const MeasurementModel& model,
+                     Rng& rng);
 
 // The rig's cameras: poses in the rig (sensor) frame and intrinsics (pixel centres at integer
 // coordinates: x_cam = (u - cx) / fx).

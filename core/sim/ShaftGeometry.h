@@ -27,13 +27,14 @@ class CrossSection {
   static CrossSection circle(double radius) { return {radius, radius, radius}; }
 
   struct Projection {
-    double sd = 0;                                 // signed distance, positive outside
-    double u = 0;                                  // arc length of the closest point, [0, P)
+    double sd = 0;                                       // signed distance, positive outside
+    double u = 0;                                        // arc length of the closest point, [0, P)
     Eigen::Vector2d normal = Eigen::Vector2d::UnitY();   // outward unit normal there
     Eigen::Vector2d tangent = Eigen::Vector2d::UnitX();  // unit direction of increasing u
     double u_stretch = 1;  // |grad u| at q (>1 inside a rounded corner)
   };
   Projection project(const Eigen::Vector2d& q) const;
+  double signedDistance(const Eigen::Vector2d& q) const;  // project(q).sd, cheaper
 
   // The base boundary point at arc length u (wrapped into [0, P)) and its outward normal.
   Eigen::Vector2d boundaryPoint(double u, Eigen::Vector2d* normal = nullptr) const;
@@ -74,7 +75,7 @@ class ShaftAxis {
 
  private:
   Eigen::Vector2d incline_per_m_ = Eigen::Vector2d::Zero();  // offset per metre of depth
-  CurveNoise meander_x_, meander_y_;
+  CurveNoise meander_;                                       // channel 0: x, channel 1: y
   Eigen::Vector2d meander_at_collar_ = Eigen::Vector2d::Zero();
   double slope_bound_ = 0;
 };
@@ -82,11 +83,12 @@ class ShaftAxis {
 // A smooth bump of the wall: raised-cosine profile over an elliptical footprint with a flat
 // top, so the full displacement is reached over a real area.
 struct WallBump {
-  double u0 = 0, z0 = 0;        // centre: arc length (m) and height (m, world z)
+  double u0 = 0, z0 = 0;              // centre: arc length (m) and height (m, world z)
   double half_u = 0.5, half_z = 0.5;  // half footprint along the wall and along z (m)
-  double displacement_m = 0;    // outward (+, loss) or inward (-, gain)
-  double flat_fraction = 0.5;   // fraction of the normalised radius with full displacement
-  double profile(double du, double dz) const;  // in [0, 1]
+  double displacement_m = 0;          // outward (+, loss) or inward (-, gain)
+  double flat_fraction = 0.5;         // fraction of the normalised radius with full displacement
+  double profile(double du, double dz) const;                                 // in [0, 1]
+  void profileSlope(double du, double dz, double* d_du, double* d_dz) const;  // per metre
   double slopeBoundU() const;
   double slopeBoundZ() const;
 };
@@ -100,6 +102,8 @@ class Wall {
   double implicit(const Eigen::Vector3d& p_world,
                   CrossSection::Projection* projection = nullptr) const;
   double displacement(double u, double z) const;  // delta(u, z), metres outward
+  // delta and its slopes d/du, d/dz (dimensionless).
+  double displacementSlope(double u, double z, double* d_du, double* d_dz) const;
   // The wall point at arc length u and height z, and its outward base normal (world).
   Eigen::Vector3d surfacePoint(double u, double z, Eigen::Vector3d* base_normal = nullptr) const;
   // Outward unit normal of the (displaced) wall near p.
@@ -122,8 +126,10 @@ class Wall {
   SurfaceNoise texture_;
   std::vector<WallBump> bumps_;
   double inward_band_ = 0;
-  double near_band_ = 0;   // points with sd >= -near_band_ are traced with the Lipschitz step
-  double lipschitz_ = 1;   // bound on |grad f| within sd >= -(near_band_ + kMaxNearStep)
+  double near_band_ = 0;       // points with sd >= -near_band_ are traced with the Lipschitz step
+  double lipschitz_ = 1;       // bound on |grad f| within sd >= -(near_band_ + kMaxNearStep)
+  double lipschitz_bump_ = 1;  // the same near a bump
+  bool nearBump(double u, double z) const;
 };
 
 }  // namespace sw::sim

@@ -24,7 +24,9 @@ constexpr double kBelow = 10;  // installations continue this far below the last
   throw InputError(name, InputLocation::atKey(key), problem);
 }
 
-std::string changeKey(std::size_t i) { return "changes[" + std::to_string(i) + "]"; }
+std::string changeKey(std::size_t i) {
+  return "changes[" + std::to_string(i) + "]";
+}
 
 CrossSection makeSection(const SimConfig& c) {
   if (c.shape == ShaftShape::Circle) return CrossSection::circle(c.radius_m);
@@ -40,8 +42,8 @@ SurfaceNoise makeTexture(const SimConfig& c, std::uint64_t seed, double perimete
                       {{0.6 * a, 2.5 * la, 3.0 * la},
                        {0.4 * a, la, la},
                        {0.5 * r, lr, lr},
-                       {0.3 * r, 0.45 * lr, 0.45 * lr},
-                       {0.2 * r, 0.2 * lr, 0.2 * lr}});
+                       {0.35 * r, 0.5 * lr, 0.5 * lr},
+                       {0.15 * r, 0.25 * lr, 0.25 * lr}});
 }
 
 // Half length of the chord of the base section at |x| (m).
@@ -99,15 +101,16 @@ Layout buildLayout(const SimConfig& c, const CrossSection& section, const ShaftA
   // Rails and the pipe run from the collar down, straight between bunton levels (they are
   // fixed to the buntons, so they follow the meandering axis piecewise).
   std::vector<double> nodes = {0.0};
-  for (double d : out.depths) nodes.push_back(d);
+  for (double d : out.depths)
+    nodes.push_back(d);
   if (out.depths.empty()) nodes.push_back(last_depth);
   if (c.guide_rails && c.buntons) {
     for (int side = 0; side < 2; ++side) {
       const double sx = side == 0 ? 1.0 : -1.0;
       const double xr = sx * (off - w / 2 - kRailDx / 2);
       for (std::size_t i = 0; i + 1 < nodes.size(); ++i)
-        out.solids.push_back(makeBeam(at(-nodes[i + 1], xr, 0), at(-nodes[i], xr, 0),
-                                      kRailDx / 2, kRailDy / 2, Material::Steel));
+        out.solids.push_back(makeBeam(at(-nodes[i + 1], xr, 0), at(-nodes[i], xr, 0), kRailDx / 2,
+                                      kRailDy / 2, Material::Steel));
     }
   }
   if (c.pipe_column) {
@@ -174,7 +177,9 @@ std::string fixed(double v, int decimals) {
   return buf;
 }
 
-const char* sideName(int side) { return side == 0 ? "east" : "west"; }
+const char* sideName(int side) {
+  return side == 0 ? "east" : "west";
+}
 const char* segmentName(int seg) {
   static const char* kNames[] = {"south", "middle", "north"};
   return kNames[seg];
@@ -187,7 +192,9 @@ bool OrientedBox::contains(const Eigen::Vector3d& p, double margin) const {
   return (q.cwiseAbs().array() <= (0.5 * extent.array() + margin)).all();
 }
 
-std::uint64_t geometrySeed(const SimConfig& config) { return hashSeed(config.seed, 0x6E0); }
+std::uint64_t geometrySeed(const SimConfig& config) {
+  return hashSeed(config.seed, 0x6E0);
+}
 
 std::uint64_t measurementSeed(const SimConfig& config) {
   return hashSeed(config.seed, 0x3EA5, static_cast<std::uint64_t>(config.noise_stream));
@@ -313,13 +320,12 @@ ShaftModel buildShaftModel(const SimConfig& c, const std::string& config_name) {
                                      Eigen::Vector3d::UnitZ())
                        .toRotationMatrix();
       T.translation() = bunton.T_world_local.translation() +
-                        Eigen::Vector3d(0, ch.block_offset_m,
-                                        bunton.half_extent.z() + bs.z() / 2);
+                        Eigen::Vector3d(0, ch.block_offset_m, bunton.half_extent.z() + bs.z() / 2);
       added.push_back(makeBox(T, bs / 2, Material::Rubble));
       truth.gain = true;
       truth.max_displacement_m = bs.z();
-      truth.description = "fallen block " + fixed(bs.x(), 2) + " x " + fixed(bs.y(), 2) +
-                          " x " + fixed(bs.z(), 2) + " m lying on the " + sideName(ch.side) +
+      truth.description = "fallen block " + fixed(bs.x(), 2) + " x " + fixed(bs.y(), 2) + " x " +
+                          fixed(bs.z(), 2) + " m lying on the " + sideName(ch.side) +
                           " bunton, level " + std::to_string(ch.level) + " at " +
                           fixed(layout.depths[static_cast<std::size_t>(ch.level)], 2) +
                           " m depth, " + segmentName(ch.segment) + " segment";
@@ -332,7 +338,8 @@ ShaftModel buildShaftModel(const SimConfig& c, const std::string& config_name) {
   for (std::size_t i = 0; i < layout.solids.size(); ++i)
     if (std::find(removed.begin(), removed.end(), i) == removed.end())
       current_solids.push_back(layout.solids[i]);
-  for (const Solid& s : added) current_solids.push_back(s);
+  for (const Solid& s : added)
+    current_solids.push_back(s);
   const Wall wall_cur(section, axis, texture, bumps);
   model.current = Scene(wall_cur, std::move(current_solids));
 
@@ -353,6 +360,12 @@ ShaftModel buildShaftModel(const SimConfig& c, const std::string& config_name) {
           samples.push_back(wall_cur.surfacePoint(b.u0 + du, b.z0 + dz));
         }
       }
+      // The rim of the footprint, where the displacement falls to zero.
+      for (int a = 0; a < 4 * kN; ++a) {
+        const double phi = 2 * std::numbers::pi * a / (4 * kN);
+        samples.push_back(wall_ref.surfacePoint(b.u0 + b.half_u * std::cos(phi),
+                                                b.z0 + b.half_z * std::sin(phi)));
+      }
       Eigen::Vector3d n;
       wall_ref.surfacePoint(b.u0, b.z0, &n);
       truth.box = fitBox(samples, axesFrom(n, Eigen::Vector3d::UnitZ().cross(n)));
@@ -363,10 +376,9 @@ ShaftModel buildShaftModel(const SimConfig& c, const std::string& config_name) {
       for (int a = 0; a <= 4; ++a)
         for (int e = 0; e <= ny; ++e)
           for (int f = 0; f <= 4; ++f) {
-            const Eigen::Vector3d p = s.T_world_local * Eigen::Vector3d(
-                                                            h.x() * (a / 2.0 - 1),
-                                                            h.y() * (2.0 * e / ny - 1),
-                                                            h.z() * (f / 2.0 - 1));
+            const Eigen::Vector3d p =
+                s.T_world_local * Eigen::Vector3d(h.x() * (a / 2.0 - 1), h.y() * (2.0 * e / ny - 1),
+                                                  h.z() * (f / 2.0 - 1));
             if (wall_ref.implicit(p) < 0) samples.push_back(p);
           }
       const Eigen::Vector3d a0(ch.side == 0 ? 1.0 : -1.0, 0, 0);
@@ -383,8 +395,9 @@ ShaftModel buildShaftModel(const SimConfig& c, const std::string& config_name) {
                                         (h.z() - 1e-3) * (f / 2.0 - 1));
             const Eigen::Vector3d p = s.T_world_local * local;
             if (!model.reference.isFree(p))
-              fail(changeKey(i), "the fallen block does not fit there (it meets the wall or "
-                                 "another installation); change offset_m, segment or size_m");
+              fail(changeKey(i),
+                   "the fallen block does not fit there (it meets the wall or "
+                   "another installation); change offset_m, segment or size_m");
             samples.push_back(s.T_world_local * Eigen::Vector3d(h.x() * (a / 2.0 - 1),
                                                                 h.y() * (e / 2.0 - 1),
                                                                 h.z() * (f / 2.0 - 1)));

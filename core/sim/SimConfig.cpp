@@ -12,21 +12,30 @@ using nlohmann::json;
 
 const char* toString(SensorKind s) {
   switch (s) {
-    case SensorKind::Points: return "points";
-    case SensorKind::Tiff3D: return "tiff3d";
-    case SensorKind::Profiler: return "profiler";
+    case SensorKind::Points:
+      return "points";
+    case SensorKind::Tiff3D:
+      return "tiff3d";
+    case SensorKind::Profiler:
+      return "profiler";
   }
   return "?";
 }
 
-const char* toString(ShaftShape s) { return s == ShaftShape::Circle ? "circle" : "rectangle"; }
+const char* toString(ShaftShape s) {
+  return s == ShaftShape::Circle ? "circle" : "rectangle";
+}
 
 const char* toString(ChangeType t) {
   switch (t) {
-    case ChangeType::Bulge: return "bulge";
-    case ChangeType::Spall: return "spall";
-    case ChangeType::MissingBunton: return "missing_bunton";
-    case ChangeType::FallenBlock: return "fallen_block";
+    case ChangeType::Bulge:
+      return "bulge";
+    case ChangeType::Spall:
+      return "spall";
+    case ChangeType::MissingBunton:
+      return "missing_bunton";
+    case ChangeType::FallenBlock:
+      return "fallen_block";
   }
   return "?";
 }
@@ -53,8 +62,8 @@ class Reader {
       fail(key, "must be an integer, not " + std::string(v.type_name()) + " " + v.dump());
     const auto x = v.get<long long>();
     if (x < lo || x > hi)
-      fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], not " +
-                    v.dump());
+      fail(key,
+           "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], not " + v.dump());
     return static_cast<int>(x);
   }
   bool boolean(const json& v, const std::string& key) const {
@@ -95,15 +104,17 @@ struct Field {
 using NumberAccess = std::function<double&(SimConfig&)>;
 
 Field numberField(std::string key, NumberAccess access, double lo, double hi) {
-  return {key,
-          [=](SimConfig& c, const json& v, const Reader& r) { access(c) = r.number(v, key, lo, hi); },
-          [=](const SimConfig& c) { return json(access(const_cast<SimConfig&>(c))); }};
+  return {
+      key,
+      [=](SimConfig& c, const json& v, const Reader& r) { access(c) = r.number(v, key, lo, hi); },
+      [=](const SimConfig& c) { return json(access(const_cast<SimConfig&>(c))); }};
 }
 
 Field integerField(std::string key, std::function<int&(SimConfig&)> access, int lo, int hi) {
-  return {key,
-          [=](SimConfig& c, const json& v, const Reader& r) { access(c) = r.integer(v, key, lo, hi); },
-          [=](const SimConfig& c) { return json(access(const_cast<SimConfig&>(c))); }};
+  return {
+      key,
+      [=](SimConfig& c, const json& v, const Reader& r) { access(c) = r.integer(v, key, lo, hi); },
+      [=](const SimConfig& c) { return json(access(const_cast<SimConfig&>(c))); }};
 }
 
 Field boolField(std::string key, std::function<bool&(SimConfig&)> access) {
@@ -121,12 +132,16 @@ Field vectorField(std::string key, std::function<Eigen::Matrix<double, N, 1>&(Si
           [=](const SimConfig& c) {
             const auto& x = access(const_cast<SimConfig&>(c));
             json a = json::array();
-            for (int i = 0; i < N; ++i) a.push_back(x[i]);
+            for (int i = 0; i < N; ++i)
+              a.push_back(x[i]);
             return a;
           }};
 }
 
-#define SW_ACCESS(expr) [](SimConfig& c) -> auto& { return c.expr; }
+#define SW_ACCESS(expr)        \
+  [](SimConfig & c) -> auto& { \
+    return c.expr;             \
+  }
 
 void addCampaignFields(std::vector<Field>& fields, const std::string& prefix,
                        CampaignParams SimConfig::*member) {
@@ -145,11 +160,10 @@ void addCampaignFields(std::vector<Field>& fields, const std::string& prefix,
       prefix + "initial_offset_m",
       [=](SimConfig& c) -> Eigen::Vector3d& { return (c.*member).initial_offset_m; }, -10, 10));
   const std::string key = prefix + "date";
-  fields.push_back({key,
-                    [=](SimConfig& c, const json& v, const Reader& r) {
-                      (c.*member).date = r.text(v, key);
-                    },
-                    [=](const SimConfig& c) { return json((c.*member).date); }});
+  fields.push_back(
+      {key,
+       [=](SimConfig& c, const json& v, const Reader& r) { (c.*member).date = r.text(v, key); },
+       [=](const SimConfig& c) { return json((c.*member).date); }});
 }
 
 template <typename E>
@@ -191,11 +205,13 @@ const std::vector<Field>& fields() {
     f.push_back(numberField("corner_radius_m", SW_ACCESS(corner_radius_m), 0.3, 10));
     f.push_back(numberField("shaft_length_m", SW_ACCESS(shaft_length_m), 2, 5000));
     f.push_back(numberField("inclination_deg", SW_ACCESS(inclination_deg), 0, 5));
-    f.push_back(numberField("inclination_bearing_deg", SW_ACCESS(inclination_bearing_deg), -360, 360));
+    f.push_back(
+        numberField("inclination_bearing_deg", SW_ACCESS(inclination_bearing_deg), -360, 360));
     f.push_back(numberField("meander_amplitude_m", SW_ACCESS(meander_amplitude_m), 0, 2));
     f.push_back(numberField("meander_wavelength_m", SW_ACCESS(meander_wavelength_m), 2, 1000));
     f.push_back(numberField("undulation_amplitude_m", SW_ACCESS(undulation_amplitude_m), 0, 0.2));
-    f.push_back(numberField("undulation_wavelength_m", SW_ACCESS(undulation_wavelength_m), 0.5, 100));
+    f.push_back(
+        numberField("undulation_wavelength_m", SW_ACCESS(undulation_wavelength_m), 0.5, 100));
     f.push_back(numberField("roughness_amplitude_m", SW_ACCESS(roughness_amplitude_m), 0, 0.05));
     f.push_back(numberField("roughness_wavelength_m", SW_ACCESS(roughness_wavelength_m), 0.02, 2));
     f.push_back(boolField("buntons", SW_ACCESS(buntons)));
@@ -226,8 +242,10 @@ const std::vector<Field>& fields() {
     f.push_back(numberField("min_range_m", SW_ACCESS(min_range_m), 0, 5));
     f.push_back(numberField("max_range_m", SW_ACCESS(max_range_m), 1, 200));
     f.push_back(integerField("points_azimuth_count", SW_ACCESS(points_azimuth_count), 8, 10000));
-    f.push_back(integerField("points_elevation_count", SW_ACCESS(points_elevation_count), 1, 10000));
-    f.push_back(numberField("points_elevation_max_deg", SW_ACCESS(points_elevation_max_deg), 1, 85));
+    f.push_back(
+        integerField("points_elevation_count", SW_ACCESS(points_elevation_count), 1, 10000));
+    f.push_back(
+        numberField("points_elevation_max_deg", SW_ACCESS(points_elevation_max_deg), 1, 85));
     f.push_back(numberField("ray_jitter", SW_ACCESS(ray_jitter), 0, 0.5));
     f.push_back(integerField("camera_width", SW_ACCESS(camera_width), 8, 4096));
     f.push_back(integerField("camera_height", SW_ACCESS(camera_height), 8, 4096));
@@ -253,7 +271,9 @@ const std::vector<std::pair<std::string, ChangeType>>& changeTypes() {
   return t;
 }
 
-bool isWallChange(ChangeType t) { return t == ChangeType::Bulge || t == ChangeType::Spall; }
+bool isWallChange(ChangeType t) {
+  return t == ChangeType::Bulge || t == ChangeType::Spall;
+}
 
 int parseSide(const json& v, const std::string& key, const Reader& r) {
   const std::string s = r.text(v, key);
@@ -392,9 +412,11 @@ void applyConfigFile(SimConfig& config, const std::string& path) {
 
 json configToJson(const SimConfig& config) {
   json j = json::object();
-  for (const Field& f : fields()) j[f.key] = f.get(config);
+  for (const Field& f : fields())
+    j[f.key] = f.get(config);
   json changes = json::array();
-  for (const ChangeSpec& c : config.changes) changes.push_back(changeToJson(c));
+  for (const ChangeSpec& c : config.changes)
+    changes.push_back(changeToJson(c));
   j["changes"] = std::move(changes);
   return j;
 }

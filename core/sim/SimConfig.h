@@ -23,34 +23,34 @@ const char* toString(ChangeType t);
 // displacement; bunton changes use level/side/segment (and the block fields).
 struct ChangeSpec {
   ChangeType type = ChangeType::Bulge;
-  double bearing_deg = 0;     // centre of a wall change, clockwise from north
-  double depth_m = 10;        // centre of a wall change, metres below the collar
-  double width_m = 0.5;       // footprint along the wall (arc length)
-  double height_m = 0.5;      // footprint along the shaft
+  double bearing_deg = 0;        // centre of a wall change, clockwise from north
+  double depth_m = 10;           // centre of a wall change, metres below the collar
+  double width_m = 0.5;          // footprint along the wall (arc length)
+  double height_m = 0.5;         // footprint along the shaft
   double displacement_m = 0.05;  // depth of the bulge or spall (> 0)
   double flat_fraction = 0.5;    // part of the footprint radius at full displacement
   int level = 0;                 // bunton level, 0 = the shallowest
   int side = 0;                  // 0 = east bunton (+x), 1 = west bunton (-x)
   int segment = 1;               // 0 = south end, 1 = middle, 2 = north end
   Eigen::Vector3d block_size_m{0.45, 0.3, 0.2};  // fallen block: length, width, height
-  double block_offset_m = 0;     // fallen block: along the bunton from the segment centre
-  double block_yaw_deg = 25;     // fallen block: rotation about the vertical
-  std::string description;       // free text; generated when empty
+  double block_offset_m = 0;  // fallen block: along the bunton from the segment centre
+  double block_yaw_deg = 25;  // fallen block: rotation about the vertical
+  std::string description;    // free text; generated when empty
 };
 
 // Per campaign: how the device is carried and how its navigation drifts. Increments are drawn
 // per frame, uniformly in [0, 2 * rate * frame_depth_step], so the drift at the bottom is about
 // rate * length (the paper's worst case: positive yaw and translation increments only).
 struct CampaignParams {
-  double heading_deg = 0;                // device heading (sensor +y), clockwise from north
-  double lateral_drift_per_m = 0.004;    // metres of lateral drift per metre of depth
-  double lateral_drift_bearing_deg = 60; // the fixed direction of the lateral drift
-  double along_drift_per_m = 0.001;      // elongation: estimated depth gained per metre
-  double yaw_drift_deg_per_m = 0.005;    // degrees of yaw drift per metre of depth
-  double roll_pitch_noise_deg = 0.01;    // white (not accumulating) attitude noise, sigma
+  double heading_deg = 0;                 // device heading (sensor +y), clockwise from north
+  double lateral_drift_per_m = 0.004;     // metres of lateral drift per metre of depth
+  double lateral_drift_bearing_deg = 60;  // the fixed direction of the lateral drift
+  double along_drift_per_m = 0.001;       // elongation: estimated depth gained per metre
+  double yaw_drift_deg_per_m = 0.005;     // degrees of yaw drift per metre of depth
+  double roll_pitch_noise_deg = 0.01;     // white (not accumulating) attitude noise, sigma
   Eigen::Vector3d initial_offset_m = Eigen::Vector3d::Zero();  // error of the first pose
   double initial_yaw_deg = 0;
-  std::string date;                      // campaign.json "date"
+  std::string date;  // campaign.json "date"
 };
 
 struct SimConfig {
@@ -64,14 +64,14 @@ struct SimConfig {
   double radius_m = 2.5;
   Eigen::Vector2d size_m{5.0, 3.0};  // rectangle: full sizes along x (east) and y (north)
   double corner_radius_m = 0.5;
-  double shaft_length_m = 25;        // depth of the last frame
+  double shaft_length_m = 25;  // depth of the last frame
   double inclination_deg = 0.3;
   double inclination_bearing_deg = 70;
   double meander_amplitude_m = 0.08;
   double meander_wavelength_m = 30;
   double undulation_amplitude_m = 0.04;
   double undulation_wavelength_m = 4.0;
-  double roughness_amplitude_m = 0.008;
+  double roughness_amplitude_m = 0.02;
   double roughness_wavelength_m = 0.15;
 
   // Installations.

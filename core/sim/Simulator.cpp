@@ -1,10 +1,10 @@
 #include "core/sim/Simulator.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <unistd.h>
 
 #include <cstdio>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include "core/campaign/Campaign.h"
 #include "core/io/PointCloudIO.h"
@@ -35,7 +35,8 @@ bool replaceable(const fs::path& dir) {
 
 std::string frameFile(std::size_t i, SensorKind sensor) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "frames/%06zu.%s", i, sensor == SensorKind::Tiff3D ? "tif" : "ply");
+  std::snprintf(buf, sizeof buf, "frames/%06zu.%s", i,
+                sensor == SensorKind::Tiff3D ? "tif" : "ply");
   return buf;
 }
 
@@ -57,7 +58,8 @@ std::size_t writeFrame(const SimConfig& c, const CampaignRun& run, std::size_t i
     const Tiff3DFrame frame = scanRig(*run.scene, T, c, model, rng);
     std::size_t valid = 0;
     for (const Tiff3DCamera& cam : frame.cameras)
-      for (float d : cam.depth_m) valid += d > 0 ? 1 : 0;
+      for (float d : cam.depth_m)
+        valid += d > 0 ? 1 : 0;
     writeTiff3D(path, frame);
     return valid;
   }
@@ -73,8 +75,8 @@ Campaign describeCampaign(const SimConfig& c, const CampaignRun& run) {
   const bool ref = run.role == CampaignRole::Reference;
   const CampaignParams& p = ref ? c.reference : c.current;
   Campaign campaign;
-  campaign.name = "Simulated " + c.preset + " shaft, " + (ref ? "reference" : "current") +
-                  " survey";
+  campaign.name =
+      "Simulated " + c.preset + " shaft, " + (ref ? "reference" : "current") + " survey";
   campaign.date = p.date;
   campaign.mine = "Simulated mine";
   campaign.shaft = c.preset + " (seed " + std::to_string(c.seed) + ")";
@@ -94,7 +96,8 @@ Campaign describeCampaign(const SimConfig& c, const CampaignRun& run) {
 CampaignSummary summarize(const CampaignRun& run) {
   CampaignSummary s;
   s.frames = run.trajectory->size();
-  for (std::size_t n : run.points) s.points += n;
+  for (std::size_t n : run.points)
+    s.points += n;
   if (s.frames > 0) s.drift_at_bottom = driftAt(*run.trajectory, s.frames - 1);
   return s;
 }
@@ -130,7 +133,8 @@ SimulationSummary simulate(const SimConfig& config, const fs::path& out_dir, Pro
     for (std::size_t r = 0; r < runs.size(); ++r) {
       fs::create_directories(runs[r].dir / "frames");
       runs[r].points.assign(runs[r].trajectory->size(), 0);
-      for (std::size_t i = 0; i < runs[r].trajectory->size(); ++i) jobs.emplace_back(r, i);
+      for (std::size_t i = 0; i < runs[r].trajectory->size(); ++i)
+        jobs.emplace_back(r, i);
     }
     const MeasurementModel measurement = MeasurementModel::fromConfig(config);
     ProgressCounter counter(progress, "simulating frames", jobs.size());
@@ -144,7 +148,8 @@ SimulationSummary simulate(const SimConfig& config, const fs::path& out_dir, Pro
                         }
                       });
     progress.checkCancel();
-    for (const CampaignRun& run : runs) saveCampaign(describeCampaign(config, run), run.dir);
+    for (const CampaignRun& run : runs)
+      saveCampaign(describeCampaign(config, run), run.dir);
     writeTextAtomically(tmp / "truth.json",
                         truthToJson(config, model, reference, current).dump(1) + "\n");
 
@@ -165,7 +170,8 @@ SimulationSummary simulate(const SimConfig& config, const fs::path& out_dir, Pro
     s.current = summarize(runs[1]);
     s.shaft_length_m = reference.depth_m.back();
     s.changes = model.changes.size();
-    for (const ChangeTruth& c : model.changes) s.gains += c.gain ? 1 : 0;
+    for (const ChangeTruth& c : model.changes)
+      s.gains += c.gain ? 1 : 0;
     s.bunton_levels = model.bunton_depths_m.size();
     return s;
   } catch (...) {

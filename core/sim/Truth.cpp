@@ -10,17 +10,21 @@ using nlohmann::json;
 
 namespace {
 
-json vec3(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+json vec3(const Eigen::Vector3d& v) {
+  return json::array({v.x(), v.y(), v.z()});
+}
 
 json rows(const Eigen::Matrix3d& m) {
   json a = json::array();
-  for (int r = 0; r < 3; ++r) a.push_back(vec3(m.row(r).transpose()));
+  for (int r = 0; r < 3; ++r)
+    a.push_back(vec3(m.row(r).transpose()));
   return a;
 }
 
 json poses(const std::vector<Pose>& list) {
   json a = json::array();
-  for (const Pose& T : list) a.push_back(toRowMajor(T));
+  for (const Pose& T : list)
+    a.push_back(toRowMajor(T));
   return a;
 }
 
@@ -72,7 +76,8 @@ class Reader {
       const std::string path = key + "[" + std::to_string(i) + "]";
       if (!a[i].is_array() || a[i].size() != 16) fail(path, "must be an array of 16 numbers");
       std::array<double, 16> m{};
-      for (std::size_t k = 0; k < 16; ++k) m[k] = number(a[i][k], path);
+      for (std::size_t k = 0; k < 16; ++k)
+        m[k] = number(a[i][k], path);
       std::string why;
       const auto T = poseFromRowMajor(m, &why);
       if (!T) fail(path, why);

@@ -15,10 +15,10 @@
 namespace sw::sim {
 
 struct TruthChange {
-  std::string kind;  // "gain" or "loss"
-  std::string type;  // "bulge", "spall", "missing_bunton", "fallen_block" (optional key)
-  OrientedBox box;        // true world
-  OrientedBox ref_box;    // reference campaign's world (extent as box)
+  std::string kind;     // "gain" or "loss"
+  std::string type;     // "bulge", "spall", "missing_bunton", "fallen_block" (optional key)
+  OrientedBox box;      // true world
+  OrientedBox ref_box;  // reference campaign's world (extent as box)
   double max_displacement_m = 0;
   std::string description;
 };

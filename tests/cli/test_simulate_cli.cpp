@@ -16,15 +16,16 @@ TEST(SimulateCli, DemoWritesBothCampaignsTruthAndASummary) {
   // The demo shaft with fewer rays per frame, to keep the debug-build test quick.
   writeFile(tmp / "small.json", R"({"points_azimuth_count": 60, "points_elevation_count": 20})");
   const CommandResult r =
-      runCommand(kExe + " simulate --preset demo --out " + (tmp / "out").string() +
-                 " --config " + (tmp / "small.json").string() + " --quiet");
+      runCommand(kExe + " simulate --preset demo --out " + (tmp / "out").string() + " --config " +
+                 (tmp / "small.json").string() + " --quiet");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err, "");
   for (const char* f : {"truth.json", "reference/campaign.json", "current/campaign.json",
                         "reference/frames/000000.ply", "current/frames/000048.ply"})
     EXPECT_TRUE(fs::is_regular_file(tmp / "out" / f)) << f;
   EXPECT_FALSE(fs::exists(tmp / "out" / "current/frames/000049.ply"));
-  EXPECT_NE(r.out.find("simulated preset demo (seed 1, sensor points)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("simulated preset demo (seed 1, sensor points)"), std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("25.0 m deep, 9 bunton levels"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("reference: 49 frames"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("current:   49 frames"), std::string::npos) << r.out;
@@ -67,13 +68,13 @@ TEST(SimulateCli, RefusesADirectoryThatIsNotASimulation) {
 TEST(SimulateCli, BadConfigNamesTheFileAndKey) {
   TempDir tmp;
   writeFile(tmp / "c.json", R"({"frame_spacing_m": -1})");
-  const CommandResult r = runCommand(kExe + " simulate --preset demo --out " +
-                                     (tmp / "out").string() + " --config " +
-                                     (tmp / "c.json").string());
+  const CommandResult r =
+      runCommand(kExe + " simulate --preset demo --out " + (tmp / "out").string() + " --config " +
+                 (tmp / "c.json").string());
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find((tmp / "c.json").string() +
-                       ": frame_spacing_m: must be in [0.01, 20], not -1"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find((tmp / "c.json").string() + ": frame_spacing_m: must be in [0.01, 20], not -1"),
+      std::string::npos)
       << r.err;
   const CommandResult missing = runCommand(kExe + " simulate --out " + (tmp / "out").string());
   EXPECT_EQ(missing.status, 2);

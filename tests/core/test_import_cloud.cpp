@@ -38,7 +38,10 @@ struct SyntheticShaft {
     for (std::size_t i = 0; i < n; ++i) {
       const double s = length * u01(rng), a = 2 * M_PI * u01(rng);
       const double r = radius + 0.02 * std::sin(3 * a + s) + noise(rng);
-      b.add(axis(s) + Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0));
+      // A true cylinder: the circle lies across the local axis, not in the horizontal plane.
+      const Eigen::Vector3d d = axisDirectionDown(s);
+      const Eigen::Vector3d e1 = d.unitOrthogonal(), e2 = d.cross(e1);
+      b.add(axis(s) + r * (std::cos(a) * e1 + std::sin(a) * e2));
     }
     // Buntons: points along a beam across the shaft, which a naive centroid would follow.
     for (double s = 2.5; s < length; s += 5.0)
@@ -58,7 +61,9 @@ void expectFollowsAxis(const SyntheticShaft& shaft, const ImportCloudResult& r) 
     worst_offset = std::max(worst_offset, (p - q).head<2>().norm());
     const Eigen::Vector3d up = slice.T_world_sensor.linear().col(2);
     worst_angle = std::max(worst_angle, std::acos(std::min(1.0, up.dot(-shaft.axisDirectionDown(s)))));
-    EXPECT_NEAR(slice.radius_m, shaft.radius, 0.01);
+    if (!slice.axis_interpolated) {
+      EXPECT_NEAR(slice.radius_m, shaft.radius, 0.01);
+    }
   }
   EXPECT_LT(worst_offset, 0.01) << "metres from the true axis";
   EXPECT_LT(worst_angle * 180 / M_PI, 1.5) << "degrees from the true axis direction";
@@ -70,7 +75,7 @@ TEST(ImportCloud, FollowsAnInclinedMeanderingAxis) {
   ImportCloudConfig config;
   const ImportCloudResult r = sliceCloud(cloud, config, NullProgress::instance());
   EXPECT_NEAR(r.length_m, shaft.length, 0.2);
-  EXPECT_EQ(r.skipped_slices, 0u);
+  EXPECT_EQ(r.interpolated_slices, 0u);
   expectFollowsAxis(shaft, r);
 }
 

@@ -23,8 +23,7 @@ std::string errorOf(const std::string& text) {
 
 TEST(SimConfig, OverridesFieldsByName) {
   SimConfig c = presetConfig("demo", 1);
-  applyConfigJson(c,
-                  json::parse(R"({"sensor": "tiff3d", "radius_m": 3.1, "camera_width": 64,
+  applyConfigJson(c, json::parse(R"({"sensor": "tiff3d", "radius_m": 3.1, "camera_width": 64,
                      "pipe_column": false, "current_lateral_drift_per_m": 0.05,
                      "reference_initial_offset_m": [0.1, 0, 0], "size_m": [6, 4],
                      "changes": [{"type": "spall", "depth_m": 12, "bearing_deg": 10},
@@ -71,13 +70,15 @@ TEST(SimConfig, ErrorsNameTheFileAndTheKey) {
             "cfg.json: sensor: \"lidar\" is not one of \"points\", \"tiff3d\", \"profiler\"");
   EXPECT_EQ(errorOf(R"({"size_m": [5]})"), "cfg.json: size_m: must be an array of 2 numbers");
   EXPECT_EQ(errorOf(R"({"changes": {}})"), "cfg.json: changes: must be an array of change objects");
-  EXPECT_EQ(errorOf(R"({"changes": [{"depth_m": 3}]})"), "cfg.json: changes[0]: missing key \"type\"");
+  EXPECT_EQ(errorOf(R"({"changes": [{"depth_m": 3}]})"),
+            "cfg.json: changes[0]: missing key \"type\"");
   EXPECT_EQ(errorOf(R"({"changes": [{"type": "crack"}]})"),
             "cfg.json: changes[0].type: \"crack\" is not one of \"bulge\", \"spall\", "
             "\"missing_bunton\", \"fallen_block\"");
-  EXPECT_EQ(errorOf(R"({"changes": [{"type": "bulge"}, {"type": "missing_bunton", "width_m": 1}]})"),
-            "cfg.json: changes[1].width_m: unknown key for a change of type \"missing_bunton\" "
-            "(see docs/simulator.md for the keys)");
+  EXPECT_EQ(
+      errorOf(R"({"changes": [{"type": "bulge"}, {"type": "missing_bunton", "width_m": 1}]})"),
+      "cfg.json: changes[1].width_m: unknown key for a change of type \"missing_bunton\" "
+      "(see docs/simulator.md for the keys)");
   EXPECT_EQ(errorOf(R"({"changes": [{"type": "missing_bunton", "side": "up"}]})"),
             "cfg.json: changes[0].side: \"up\" is not \"east\" or \"west\"");
   EXPECT_EQ(errorOf(R"([1, 2])"), "cfg.json: the top level must be a JSON object");

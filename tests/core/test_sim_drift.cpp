@@ -89,7 +89,7 @@ TEST(SimDrift, ReferenceWarpInterpolatesTheReferenceDrift) {
   const Pose M0 = warp.at(ref.depth_m[10]), M1 = warp.at(ref.depth_m[11]);
   const Pose Mh = warp.at(0.5 * (ref.depth_m[10] + ref.depth_m[11]));
   EXPECT_NEAR((Mh.translation() - 0.5 * (M0.translation() + M1.translation())).norm(), 0, 1e-12);
-  EXPECT_TRUE(warp.at(-5).isApprox(warp.at(ref.depth_m[0]), 1e-12));      // held at the ends
+  EXPECT_TRUE(warp.at(-5).isApprox(warp.at(ref.depth_m[0]), 1e-12));  // held at the ends
   EXPECT_TRUE(warp.at(1000).isApprox(warp.at(ref.depth_m.back()), 1e-12));
 }
 

@@ -132,12 +132,11 @@ TEST(SimWall, RayCastMatchesBruteForceMarching) {
     const Eigen::Vector2d c = wall.axis().center(z);
     const Eigen::Vector3d o(c.x() + rng.uniform(-0.5, 0.5), c.y() + rng.uniform(-0.5, 0.5), z);
     const double az = rng.uniform(0, 2 * kPi), el = rng.uniform(-1.1, 1.1);
-    const Eigen::Vector3d d(std::cos(el) * std::sin(az), std::cos(el) * std::cos(az),
-                            std::sin(el));
+    const Eigen::Vector3d d(std::cos(el) * std::sin(az), std::cos(el) * std::cos(az), std::sin(el));
     const auto t = wall.castRay(o, d, 15);
-    // Brute force: 0.5 mm steps, then bisection.
+    // Brute force: 0.5 mm steps, then bisection. Above the collar the shaft is open.
     double lo = 0, hi = -1;
-    for (double s = 5e-4; s <= 15; s += 5e-4) {
+    for (double s = 5e-4; s <= 15 && (o + s * d).z() <= 0; s += 5e-4) {
       if (wall.implicit(o + s * d) >= 0) {
         hi = s;
         lo = s - 5e-4;
@@ -167,8 +166,7 @@ TEST(SimWall, SurfacePointsLieOnTheWallAndTheBumpMovesThemInward) {
   EXPECT_NEAR(wall.implicit(p), 0.0, 1e-12);
   // The flat top: the wall is exactly 15 cm further in than without the bump.
   const Wall plain = testWall(false);
-  EXPECT_NEAR(wall.displacement(u0 + 0.1, -5.1) - plain.displacement(u0 + 0.1, -5.1), -0.15,
-              1e-12);
+  EXPECT_NEAR(wall.displacement(u0 + 0.1, -5.1) - plain.displacement(u0 + 0.1, -5.1), -0.15, 1e-12);
   EXPECT_EQ(wall.displacement(u0 + 0.6, -5), plain.displacement(u0 + 0.6, -5));
   const Eigen::Vector2d c = wall.axis().center(-5);
   const Eigen::Vector3d o(c.x(), c.y(), -5);

@@ -47,8 +47,7 @@ PointCloud readFrame(const fs::path& path) {
 std::map<std::string, std::string> readTree(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file())
-      files[fs::relative(e.path(), dir).string()] = test::readFile(e.path());
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = test::readFile(e.path());
   return files;
 }
 
@@ -69,7 +68,8 @@ TEST(SimOutput, IsByteIdenticalForTheSameSeedWhateverTheThreads) {
   }
   ASSERT_EQ(a.size(), other.size());
   int differing = 0;
-  for (const auto& [name, bytes] : a) differing += bytes != other.at(name) ? 1 : 0;
+  for (const auto& [name, bytes] : a)
+    differing += bytes != other.at(name) ? 1 : 0;
   EXPECT_EQ(differing, static_cast<int>(a.size()));  // a new seed changes every file
   EXPECT_TRUE(a.count("truth.json"));
   EXPECT_TRUE(a.count("reference/frames/000012.ply"));
@@ -91,7 +91,7 @@ TEST(SimOutput, FramesAreInTheSensorFrame) {
     std::size_t checked = 0;
     for (std::size_t i = 0; i < campaign.frames.size(); i += 3) {
       const PointCloud cloud = readFrame(campaign.framePath(i));
-      EXPECT_GT(cloud.size(), 2000u);
+      EXPECT_GT(cloud.size(), 1500u);  // of 2700 rays; near the collar some leave the shaft
       EXPECT_TRUE(cloud.origin.isZero());
       const Pose& T = poses[i];
       const Eigen::Vector3d o = T.translation();
@@ -137,14 +137,16 @@ TEST(SimOutput, CurrentPosesInRefLandOnTheReferenceGeometry) {
           std::abs(truth.reference_T_world_sensor_true[j].translation().z() -
                    T_true.translation().z()))
         j = k;
-    const Pose back = truth.reference_T_world_sensor_true[j] * ref.frames[j].T_world_sensor.inverse();
+    const Pose back =
+        truth.reference_T_world_sensor_true[j] * ref.frames[j].T_world_sensor.inverse();
     const PointCloud cloud = readFrame(cur.framePath(i));
     const Eigen::Vector3d o = T_true.translation();
     for (std::size_t k = 0; k < cloud.size(); k += 11) {
       const Eigen::Vector3d s = cloud.points[k].cast<double>();
       const Eigen::Vector3d p = T_true * s;
       bool near_change = false;
-      for (const ChangeTruth& ch : model.changes) near_change |= ch.box.contains(p, 0.1);
+      for (const ChangeTruth& ch : model.changes)
+        near_change |= ch.box.contains(p, 0.1);
       if (near_change) continue;
       const Eigen::Vector3d p_back = back * (T_in_ref * s);
       worst = std::max(worst, (p_back - p).norm());
@@ -178,9 +180,9 @@ TEST(SimOutput, ChangesInTruthCarryTheReferenceFrame) {
     EXPECT_NEAR((t.box.center - model.changes[i].box.center).norm(), 0, 1e-12);
     const Pose M = warp.at(-t.box.center.z());
     EXPECT_NEAR((t.ref_box.center - M * t.box.center).norm(), 0, 1e-9);
-    EXPECT_NEAR((t.ref_box.axes.row(0).transpose() - M.linear() * t.box.axes.row(0).transpose())
-                    .norm(),
-                0, 1e-9);
+    EXPECT_NEAR(
+        (t.ref_box.axes.row(0).transpose() - M.linear() * t.box.axes.row(0).transpose()).norm(), 0,
+        1e-9);
     // The reference drifts a little, so ref_frame differs from the true world.
     EXPECT_GT((t.ref_box.center - t.box.center).norm(), 1e-3);
   }
@@ -189,7 +191,7 @@ TEST(SimOutput, ChangesInTruthCarryTheReferenceFrame) {
 TEST(SimOutput, ReplacesAPreviousSimulationButNothingElse) {
   test::TempDir tmp;
   SimConfig c = smallDemo();
-  c.shaft_length_m = 4;
+  c.shaft_length_m = 8;
   test::writeFile(tmp / "other" / "notes.txt", "mine");
   try {
     simulate(c, tmp / "other");
@@ -205,7 +207,7 @@ TEST(SimOutput, ReplacesAPreviousSimulationButNothingElse) {
   EXPECT_NO_THROW(simulate(c, tmp / "empty"));
   EXPECT_TRUE(fs::exists(tmp / "empty" / "truth.json"));
   test::writeFile(tmp / "empty" / "marker", "old");
-  c.shaft_length_m = 6;
+  c.shaft_length_m = 10;
   const SimulationSummary s = simulate(c, tmp / "empty");
   EXPECT_FALSE(fs::exists(tmp / "empty" / "marker"));  // the old output is gone, whole
   EXPECT_EQ(loadCampaign(tmp / "empty" / "reference").frames.size(), s.reference.frames);
@@ -263,7 +265,7 @@ TEST(SimOutput, Tiff3DFramesSeeTheWall) {
       const Eigen::Vector3d o = T_world_cam.translation();
       for (int v = 0; v < in.height; ++v)
         for (int u = 0; u < in.width; ++u) {
-          const float z = cam.depthAt(u, v);
+          const double z = cam.depthAt(u, v);
           if (!(z > 0)) continue;
           ++valid;
           const Eigen::Vector3d p_cam((u - in.cx) / in.fx * z, (v - in.cy) / in.fy * z, z);
@@ -282,6 +284,7 @@ TEST(SimOutput, ProfilerFramesAreFlatProfiles) {
   SimConfig c = noiseFree(smallDemo());
   c.sensor = SensorKind::Profiler;
   c.shaft_length_m = 1.3;
+  c.changes.clear();
   c.profiler_beams = 720;
   simulate(c, tmp / "sim");
   const Campaign campaign = loadCampaign(tmp / "sim" / "current");

@@ -15,7 +15,9 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-bool isWallChange(ChangeType t) { return t == ChangeType::Bulge || t == ChangeType::Spall; }
+bool isWallChange(ChangeType t) {
+  return t == ChangeType::Bulge || t == ChangeType::Spall;
+}
 
 // Largest and smallest-but-checked difference of rays cast into both scenes.
 struct RayStats {
@@ -80,15 +82,17 @@ void checkDisplacements(const std::string& preset) {
   ASSERT_EQ(m.changes.size(), config.changes.size());
   std::size_t bump = 0;
   for (const ChangeTruth& t : m.changes) {
-    const RayStats s = isWallChange(t.type) ? wallRays(m, t, m.current.wall().bumps()[bump++])
-                                            : solidRays(m, t);
+    const RayStats s =
+        isWallChange(t.type) ? wallRays(m, t, m.current.wall().bumps()[bump++]) : solidRays(m, t);
     EXPECT_GT(s.rays, 100) << t.description;
     EXPECT_GE(s.max_diff, 0.9 * t.max_displacement_m) << preset << ": " << t.description;
     EXPECT_LE(s.worst_excess, 1e-3) << preset << ": " << t.description;
   }
 }
 
-TEST(SimTruth, RaysDifferByTheMaxDisplacementInsideEachBoxDemo) { checkDisplacements("demo"); }
+TEST(SimTruth, RaysDifferByTheMaxDisplacementInsideEachBoxDemo) {
+  checkDisplacements("demo");
+}
 TEST(SimTruth, RaysDifferByTheMaxDisplacementInsideEachBoxRect60) {
   checkDisplacements("rect60");
 }
@@ -134,8 +138,12 @@ void checkDifferencesOnlyInBoxes(const std::string& preset) {
     EXPECT_GT(seen[i], 0) << preset << ": no ray saw " << m.changes[i].description;
 }
 
-TEST(SimTruth, HitPointsDifferOnlyInsideTheBoxesDemo) { checkDifferencesOnlyInBoxes("demo"); }
-TEST(SimTruth, HitPointsDifferOnlyInsideTheBoxesRect60) { checkDifferencesOnlyInBoxes("rect60"); }
+TEST(SimTruth, HitPointsDifferOnlyInsideTheBoxesDemo) {
+  checkDifferencesOnlyInBoxes("demo");
+}
+TEST(SimTruth, HitPointsDifferOnlyInsideTheBoxesRect60) {
+  checkDifferencesOnlyInBoxes("rect60");
+}
 
 TEST(SimTruth, BoxesSitWhereTheChangesWereAsked) {
   const SimConfig config = presetConfig("demo", 1);

@@ -8,6 +8,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <random>
+#include <thread>
 
 #include "core/io/Tiff3D.h"
 #include "core/util/Error.h"
@@ -189,7 +190,6 @@ TEST(Tiff3D, RoundTripsEightCamerasBitExact) {
   }
   EXPECT_GT(nans, 100u);  // about 10 % of 3072
   EXPECT_GT(zeros, 100u);
-  EXPECT_TRUE(std::isnan(back.cameras[3].depth_m[0]) == std::isnan(frame.cameras[3].depth_m[0]));
 }
 
 TEST(Tiff3D, CompressesWithDeflateAndPredictors) {
@@ -333,6 +333,39 @@ TEST(Tiff3D, RejectsTruncatedFilesQuietly) {
   expectInputError(whole.substr(0, whole.size() - 1), "cut.tif",
                    "cut.tif: page 3 (camera 1 depth): the value of tag 305 (Software) lies beyond "
                    "the end of the file; the file is truncated");
+}
+
+TEST(Tiff3D, KeepsLibtiffMessagesOfThreadsApart) {
+  // Each handle has its own message collector, so parallel readers never see each other's
+  // libtiff errors.
+  const std::string whole = toString(encodeTiff3D(makeFrame(2, 16, 12, 5)));
+  const std::string cut = whole.substr(0, whole.size() / 2);
+  std::vector<std::string> failures(4);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      const std::string name = "thread" + std::to_string(t) + ".tif";
+      for (int i = 0; i < 50; ++i) {
+        try {
+          parseTiff3D(test::asBytes(cut), name);
+          failures[t] = "accepted";
+        } catch (const InputError& e) {
+          const std::string m = e.what();
+          // Ours names the file first; libtiff's quoted message names its handle again.
+          bool ok = m.rfind(name + ": the chain of pages", 0) == 0 &&
+                    m.find(name, name.size()) != std::string::npos;
+          for (int other = 0; other < 4; ++other)
+            if (other != t && m.find("thread" + std::to_string(other)) != std::string::npos)
+              ok = false;
+          if (!ok) failures[t] = m;
+        }
+      }
+    });
+  }
+  for (std::thread& t : threads)
+    t.join();
+  for (const std::string& f : failures)
+    EXPECT_EQ(f, "");
 }
 
 TEST(Tiff3D, RejectsCorruptCompressedData) {

@@ -161,8 +161,9 @@ struct BadXyz {
   std::string message;  // expected substring of "t.xyz: line N: PROBLEM"
 };
 
-void PrintTo(const BadXyz& b, std::ostream* os) { *os << b.message; }
-
+void PrintTo(const BadXyz& b, std::ostream* os) {
+  *os << b.message;
+}
 
 class XyzErrors : public ::testing::TestWithParam<BadXyz> {};
 
