@@ -126,7 +126,7 @@ json truthToJson(const SimConfig& config, const ShaftModel& model, const Traject
   std::vector<Pose> in_ref;
   in_ref.reserve(current.size());
   for (std::size_t i = 0; i < current.size(); ++i)
-    in_ref.push_back(warp.at(current.depth_m[i]) * current.T_world_sensor_true[i]);
+    in_ref.push_back(warp.at(current.depth_m[i] + 2.0) * current.T_world_sensor_true[i]);
   j["current_T_world_sensor_in_ref"] = poses(in_ref);
   j["drift_at_bottom"] = {{"reference", drift(reference, config.reference)},
                           {"current", drift(current, config.current)}};
