@@ -90,6 +90,9 @@ Campaign parseCampaign(std::string_view json_text, const std::string& name,
     std::string what = e.what();
     if (const auto p = what.find("parse error"); p != std::string::npos) what = what.substr(p);
     throw InputError(name, InputLocation::atByte(e.byte), "not valid JSON: " + what);
+  } catch (const json::exception& e) {
+    // e.g. out_of_range for a number such as 1e400 that no double holds.
+    throw InputError(name, std::string("not usable JSON: ") + e.what());
   }
   if (!doc.is_object()) r.fail("", "the top level must be a JSON object");
   if (r.string(r.member(doc, "format", "format"), "format") != "shaftwatch-campaign")

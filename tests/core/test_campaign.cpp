@@ -68,6 +68,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadCampaign{"{\"format\": ", "byte 12: not valid JSON"},
         BadCampaign{"[]", "top level must be a JSON object"},
+        BadCampaign{R"({"format": "shaftwatch-campaign", "version": 1e400})", "not usable JSON"},
         BadCampaign{R"({"format": "other", "version": 1})", "format: is not \"shaftwatch-campaign\""},
         BadCampaign{R"({"format": "shaftwatch-campaign", "version": 2})",
                     "version: version 2 is not supported"},
