@@ -74,6 +74,17 @@ json withoutKeys(const json& obj, std::initializer_list<const char*> keys) {
 
 const char* toString(SensorModel m) { return m == SensorModel::Points ? "points" : "tiff3d"; }
 
+Eigen::Vector3d inspectionOrigin(const Campaign& reference) {
+  if (reference.frames.empty()) return Eigen::Vector3d::Zero();
+  return reference.frames.front().T_world_sensor.translation().array().round().matrix();
+}
+
+Pose localFromWorld(const Eigen::Vector3d& origin) {
+  Pose T = Pose::Identity();
+  T.translation() = -origin;
+  return T;
+}
+
 fs::path Campaign::framePath(std::size_t i) const {
   const fs::path f = frames.at(i).file;
   return f.is_absolute() ? f : directory / f;

@@ -39,6 +39,17 @@ struct Campaign {
   std::filesystem::path framePath(std::size_t i) const;
 };
 
+// The working origin of an inspection (metres, world frame): the reference campaign's first
+// sensor position rounded to whole metres. Both campaigns of an inspection are expressed
+// relative to this one origin, so that mine-grid or UTM coordinates keep millimetres in float
+// and the two epochs are never shifted by different amounts (CloudCompare's per-epoch global
+// shift invents changes between surveys; docs/formats.md).
+Eigen::Vector3d inspectionOrigin(const Campaign& reference);
+
+// T_local_world for an origin: local = world - origin. Compose as
+// T_local_sensor = localFromWorld(origin) * T_world_sensor.
+Pose localFromWorld(const Eigen::Vector3d& origin);
+
 // Parses campaign.json text. `name` is used in messages; `directory` is stored in the result.
 // Throws InputError with the key path of the problem ("frames[3].T_world_sensor").
 Campaign parseCampaign(std::string_view json_text, const std::string& name,

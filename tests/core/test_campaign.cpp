@@ -46,6 +46,28 @@ TEST(Campaign, KeepsMillimetresAtUtmCoordinates) {
   EXPECT_EQ(again.frames[0].T_world_sensor.translation(), f.T_world_sensor.translation());
 }
 
+TEST(Campaign, BothEpochsShareOneOriginAtMineGridCoordinates) {
+  // Two surveys of the same wall point from different sensor positions, 800 m below a UTM collar.
+  const Eigen::Vector3d wall_world(654321.1234, 5712345.6789, -812.0005);
+  Campaign reference, current;
+  Frame a, b;
+  a.T_world_sensor.translation() = Eigen::Vector3d(654319.5, 5712344.25, -811.5);
+  b.T_world_sensor.translation() = Eigen::Vector3d(654320.75, 5712346.5, -813.25);
+  b.T_world_sensor.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  reference.frames.push_back(a);
+  current.frames.push_back(b);
+  const Eigen::Vector3d origin = inspectionOrigin(reference);
+  EXPECT_EQ(origin, Eigen::Vector3d(654320, 5712344, -812));
+  // Sensor-frame points as a frame file stores them (float), then into the shared local frame.
+  const Eigen::Vector3f in_a = (a.T_world_sensor.inverse() * wall_world).cast<float>();
+  const Eigen::Vector3f in_b = (b.T_world_sensor.inverse() * wall_world).cast<float>();
+  const Pose T_local_world = localFromWorld(origin);
+  const Eigen::Vector3f local_a = ((T_local_world * a.T_world_sensor) * in_a.cast<double>()).cast<float>();
+  const Eigen::Vector3f local_b = ((T_local_world * b.T_world_sensor) * in_b.cast<double>()).cast<float>();
+  EXPECT_LT((local_a - local_b).norm(), 1e-5f);  // metres: 0.01 mm
+  EXPECT_LT((local_a.cast<double>() + origin - wall_world).norm(), 1e-5);
+}
+
 struct BadCampaign {
   const char* json;
   const char* message;  // expected substring of the error
