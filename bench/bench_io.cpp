@@ -15,7 +15,8 @@ std::filesystem::path makeCloud(sw::PlyEncoding encoding, std::size_t n, const c
   sw::PointCloud cloud;
   std::mt19937 rng(1);
   std::uniform_real_distribution<float> u(-3, 3);
-  for (std::size_t i = 0; i < n; ++i) cloud.points.emplace_back(u(rng), u(rng), u(rng));
+  for (std::size_t i = 0; i < n; ++i)
+    cloud.points.emplace_back(u(rng), u(rng), u(rng));
   cloud.intensity.assign(n, 0.5f);
   sw::PlyWriteOptions o;
   o.encoding = encoding;

@@ -72,9 +72,9 @@ void MainWindow::refresh() {
   if (m_current) text += describe(*m_current, tr("Current"));
   if (text.isEmpty()) text = tr("Open a reference and a current campaign from the File menu.");
   m_description->setPlainText(text);
-  m_status->setText(tr("reference: %1 | current: %2")
-                        .arg(m_reference ? tr("loaded") : tr("none"),
-                             m_current ? tr("loaded") : tr("none")));
+  m_status->setText(
+      tr("reference: %1 | current: %2")
+          .arg(m_reference ? tr("loaded") : tr("none"), m_current ? tr("loaded") : tr("none")));
 }
 
 }  // namespace sw::ui

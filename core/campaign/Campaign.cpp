@@ -49,7 +49,8 @@ class Reader {
     if (!v.is_array() || v.size() != 16)
       fail(path, "must be an array of 16 numbers (a 4x4 matrix, row by row)");
     std::array<double, 16> m{};
-    for (std::size_t i = 0; i < 16; ++i) m[i] = number(v[i], path + "[" + std::to_string(i) + "]");
+    for (std::size_t i = 0; i < 16; ++i)
+      m[i] = number(v[i], path + "[" + std::to_string(i) + "]");
     std::string why;
     const auto T = poseFromRowMajor(m, &why);
     if (!T) fail(path, why);
@@ -64,7 +65,8 @@ json withoutKeys(const json& obj, std::initializer_list<const char*> keys) {
   json rest = json::object();
   for (auto it = obj.begin(); it != obj.end(); ++it) {
     bool known = false;
-    for (const char* k : keys) known = known || it.key() == k;
+    for (const char* k : keys)
+      known = known || it.key() == k;
     if (!known) rest[it.key()] = it.value();
   }
   return rest;
@@ -72,7 +74,9 @@ json withoutKeys(const json& obj, std::initializer_list<const char*> keys) {
 
 }  // namespace
 
-const char* toString(SensorModel m) { return m == SensorModel::Points ? "points" : "tiff3d"; }
+const char* toString(SensorModel m) {
+  return m == SensorModel::Points ? "points" : "tiff3d";
+}
 
 Eigen::Vector3d inspectionOrigin(const Campaign& reference) {
   if (reference.frames.empty()) return Eigen::Vector3d::Zero();
@@ -111,8 +115,8 @@ Campaign parseCampaign(std::string_view json_text, const std::string& name,
   const json& version = r.member(doc, "version", "version");
   if (!version.is_number_integer()) r.fail("version", "must be an integer");
   if (version.get<long long>() != 1)
-    r.fail("version", "version " + version.dump() +
-                          " is not supported (this ShaftWatch reads version 1)");
+    r.fail("version",
+           "version " + version.dump() + " is not supported (this ShaftWatch reads version 1)");
 
   Campaign c;
   c.directory = directory;
@@ -146,8 +150,8 @@ Campaign parseCampaign(std::string_view json_text, const std::string& name,
     Frame frame;
     frame.file = r.string(r.member(f, "file", path + ".file"), path + ".file");
     if (frame.file.empty()) r.fail(path + ".file", "is empty");
-    frame.T_world_sensor = r.pose(r.member(f, "T_world_sensor", path + ".T_world_sensor"),
-                                  path + ".T_world_sensor");
+    frame.T_world_sensor =
+        r.pose(r.member(f, "T_world_sensor", path + ".T_world_sensor"), path + ".T_world_sensor");
     if (const auto t = f.find("time"); t != f.end() && !t->is_null())
       frame.time = r.number(*t, path + ".time");
     frame.extra = withoutKeys(f, {"file", "T_world_sensor", "time"});

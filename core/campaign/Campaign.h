@@ -17,9 +17,9 @@ enum class SensorModel { Points, Tiff3D };
 const char* toString(SensorModel m);
 
 struct Frame {
-  std::string file;       // relative to the campaign directory (or absolute)
+  std::string file;  // relative to the campaign directory (or absolute)
   Pose T_world_sensor = Pose::Identity();
-  std::optional<double> time;  // seconds
+  std::optional<double> time;                       // seconds
   nlohmann::json extra = nlohmann::json::object();  // unknown keys, kept on save
 };
 

@@ -32,7 +32,8 @@ FrameResult readOne(const Campaign& campaign, std::size_t i) {
     const Pose& T_world_sensor = campaign.frames[i].T_world_sensor;
     r.summary.points = cloud.size();
     r.summary.readable = true;
-    for (std::size_t k = 0; k < cloud.size(); ++k) r.extent_world.extend(T_world_sensor * cloud.absolute(k));
+    for (std::size_t k = 0; k < cloud.size(); ++k)
+      r.extent_world.extend(T_world_sensor * cloud.absolute(k));
   } catch (const InputError& e) {
     r.error = e.what();
   } catch (const std::exception& e) {
@@ -68,7 +69,8 @@ CampaignSummary checkCampaign(const Campaign& campaign, Progress& progress) {
     const Frame& f = campaign.frames[i];
     const auto [it, inserted] = first_use.emplace(f.file, i);
     if (!inserted)
-      problem(Problem::Severity::Warning, "frames[" + std::to_string(i) + "] uses the same file as frames[" +
+      problem(Problem::Severity::Warning, "frames[" + std::to_string(i) +
+                                              "] uses the same file as frames[" +
                                               std::to_string(it->second) + "]: " + f.file);
     if (i > 0) {
       const Frame& prev = campaign.frames[i - 1];
@@ -76,11 +78,13 @@ CampaignSummary checkCampaign(const Campaign& campaign, Progress& progress) {
         problem(Problem::Severity::Warning,
                 "frames[" + std::to_string(i) + "]: time goes backwards (" +
                     std::to_string(*prev.time) + " s, then " + std::to_string(*f.time) + " s)");
-      const double step = (f.T_world_sensor.translation() - prev.T_world_sensor.translation()).norm();
+      const double step =
+          (f.T_world_sensor.translation() - prev.T_world_sensor.translation()).norm();
       s.trajectory_length_m += step;
       if (step > kLargeStepM)
         problem(Problem::Severity::Warning, "frames[" + std::to_string(i) + "]: the sensor moves " +
-                                                std::to_string(step) + " m from the previous frame");
+                                                std::to_string(step) +
+                                                " m from the previous frame");
     }
     s.sensor_positions.extend(f.T_world_sensor.translation());
   }

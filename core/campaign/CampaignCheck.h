@@ -28,8 +28,8 @@ struct CampaignSummary {
   std::vector<FrameSummary> frames;
   std::size_t total_points = 0;
   std::size_t points_min = 0, points_median = 0, points_max = 0;  // over readable frames
-  Bounds3d extent_world;          // of all points, world frame (metres)
-  Bounds3d sensor_positions;      // of the sensor origins, world frame
+  Bounds3d extent_world;      // of all points, world frame (metres)
+  Bounds3d sensor_positions;  // of the sensor origins, world frame
   double trajectory_length_m = 0;
   std::vector<Problem> problems;
 

@@ -59,10 +59,12 @@ std::optional<Circle> fitCircleRobust(const std::vector<Eigen::Vector2d>& pts) {
     for (std::size_t i = 0; i < pts.size(); ++i)
       residual[i] = std::abs((pts[i] - c->center).norm() - c->radius);
     std::vector<double> sorted = residual;
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
+                     sorted.end());
     const double mad = sorted[sorted.size() / 2];
     const double limit = std::max(3.0 * 1.4826 * mad, 0.01);  // metres
-    for (std::size_t i = 0; i < pts.size(); ++i) use[i] = residual[i] <= limit ? 1 : 0;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      use[i] = residual[i] <= limit ? 1 : 0;
     c = fitCircleAlgebraic(pts, use);
   }
   return c;
@@ -73,7 +75,8 @@ Eigen::Vector3d overallAxisDown(const PointCloud& cloud) {
   const std::size_t step = std::max<std::size_t>(1, cloud.size() / 200'000);
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   std::size_t n = 0;
-  for (std::size_t i = 0; i < cloud.size(); i += step, ++n) mean += cloud.points[i].cast<double>();
+  for (std::size_t i = 0; i < cloud.size(); i += step, ++n)
+    mean += cloud.points[i].cast<double>();
   mean /= static_cast<double>(n);
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   for (std::size_t i = 0; i < cloud.size(); i += step) {
@@ -133,15 +136,18 @@ ImportCloudResult sliceCloud(const PointCloud& cloud, const ImportCloudConfig& c
   std::vector<std::size_t> start(n_slices + 1, 0);
   std::vector<std::uint32_t> slice_of(cloud.size());
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const auto k = std::min(n_slices - 1, static_cast<std::size_t>((s[i] - s_min) / config.slice_height_m));
+    const auto k =
+        std::min(n_slices - 1, static_cast<std::size_t>((s[i] - s_min) / config.slice_height_m));
     slice_of[i] = static_cast<std::uint32_t>(k);
     ++start[k + 1];
   }
-  for (std::size_t k = 0; k < n_slices; ++k) start[k + 1] += start[k];
+  for (std::size_t k = 0; k < n_slices; ++k)
+    start[k + 1] += start[k];
   std::vector<std::size_t> order(cloud.size());
   {
     std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t i = 0; i < cloud.size(); ++i) order[fill[slice_of[i]]++] = i;
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+      order[fill[slice_of[i]]++] = i;
   }
 
   // Axis point per slice.
@@ -178,14 +184,15 @@ ImportCloudResult sliceCloud(const PointCloud& cloud, const ImportCloudConfig& c
   std::vector<char> interpolated(n_slices, 0);
   std::size_t next_fit = 0;
   for (std::size_t k = 0; k < n_slices; ++k) {
-    while (next_fit < fitted.size() && fitted[next_fit] < k) ++next_fit;
+    while (next_fit < fitted.size() && fitted[next_fit] < k)
+      ++next_fit;
     if (start[k + 1] == start[k]) continue;
     valid.push_back(k);
     if (centre[k]) continue;
     const bool has_prev = next_fit > 0, has_next = next_fit < fitted.size();
     const auto shift = [&](std::size_t from) {
-      return *centre[from] + down * config.slice_height_m *
-                                 (static_cast<double>(k) - static_cast<double>(from));
+      return *centre[from] +
+             down * config.slice_height_m * (static_cast<double>(k) - static_cast<double>(from));
     };
     if (has_prev && has_next) {
       const std::size_t a = fitted[next_fit - 1], b = fitted[next_fit];
@@ -224,7 +231,8 @@ ImportCloudResult sliceCloud(const PointCloud& cloud, const ImportCloudConfig& c
     const bool with_i = cloud.hasIntensity(), with_rgb = cloud.hasColor();
     for (std::size_t m = start[k]; m < start[k + 1]; ++m) {
       const std::size_t i = order[m];
-      slice.points_sensor.points.push_back((T_sensor_rel * cloud.points[i].cast<double>()).cast<float>());
+      slice.points_sensor.points.push_back(
+          (T_sensor_rel * cloud.points[i].cast<double>()).cast<float>());
       if (with_i) slice.points_sensor.intensity.push_back(cloud.intensity[i]);
       if (with_rgb) slice.points_sensor.rgb.push_back(cloud.rgb[i]);
     }

@@ -18,22 +18,22 @@
 namespace sw {
 
 struct ImportCloudConfig {
-  double slice_height_m = 0.5;          // along the shaft axis
+  double slice_height_m = 0.5;  // along the shaft axis
   // Sparser slices are not fitted; their axis point is interpolated and they are reported.
   std::size_t min_points_per_slice = 50;
 };
 
 struct ImportedSlice {
-  Pose T_world_sensor;       // world frame; translation includes the cloud's origin
-  PointCloud points_sensor;  // in the slice's sensor frame, origin zero
-  double radius_m = 0;       // of the fitted circle, a plausibility figure for the report
+  Pose T_world_sensor;             // world frame; translation includes the cloud's origin
+  PointCloud points_sensor;        // in the slice's sensor frame, origin zero
+  double radius_m = 0;             // of the fitted circle, a plausibility figure for the report
   bool axis_interpolated = false;  // too sparse to fit: axis point taken from the neighbours
 };
 
 struct ImportCloudResult {
   std::vector<ImportedSlice> slices;  // from the top of the shaft downwards
   Eigen::Vector3d axis_down_world = -Eigen::Vector3d::UnitZ();  // overall direction
-  double length_m = 0;                // along the axis
+  double length_m = 0;                                          // along the axis
   std::size_t interpolated_slices = 0;  // too sparse to fit; axis from the neighbours
 };
 

@@ -29,7 +29,8 @@ Args::Args(const std::vector<std::string>& argv, const std::vector<OptionSpec>& 
       } else if (has_inline) {
         values_[name] = inline_value;
       } else {
-        if (i + 1 >= argv.size()) throw UsageError(name + " needs a value (" + spec->value_name + ")");
+        if (i + 1 >= argv.size())
+          throw UsageError(name + " needs a value (" + spec->value_name + ")");
         values_[name] = argv[++i];
       }
     } else {

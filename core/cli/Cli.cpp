@@ -27,8 +27,7 @@ struct Command {
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
-      {"info", "info PATH", "describe and validate a campaign, cloud or Tiff3D file", &runInfo,
-       ""},
+      {"info", "info PATH", "describe and validate a campaign, cloud or Tiff3D file", &runInfo, ""},
       {"simulate", "simulate --preset NAME --out DIR [--seed N] [--config FILE]",
        "write a simulated reference and current campaign with truth.json", &runSimulate, ""},
       {"import-cloud", "import-cloud CLOUD --out DIR [--slice-height M]",

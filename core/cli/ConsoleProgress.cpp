@@ -9,7 +9,9 @@ namespace sw::cli {
 
 ConsoleProgress::ConsoleProgress(bool quiet) : quiet_(quiet), tty_(::isatty(STDERR_FILENO) == 1) {}
 
-ConsoleProgress::~ConsoleProgress() { finish(); }
+ConsoleProgress::~ConsoleProgress() {
+  finish();
+}
 
 void ConsoleProgress::update(std::string_view stage, double fraction) {
   if (quiet_) return;

@@ -33,8 +33,9 @@ int runImportCloud(const std::vector<std::string>& args, Progress& progress) {
       std::acos(std::clamp(-result.axis_down_world.z(), -1.0, 1.0)) * 180.0 / M_PI;
   std::printf("imported %zu points from %s into %s\n", cloud.size(), cloud_path.string().c_str(),
               out.string().c_str());
-  std::printf("  %zu slices of %.3f m along %.2f m of shaft axis (inclined %.2f deg from vertical)\n",
-              result.slices.size(), config.slice_height_m, result.length_m, tilt_deg);
+  std::printf(
+      "  %zu slices of %.3f m along %.2f m of shaft axis (inclined %.2f deg from vertical)\n",
+      result.slices.size(), config.slice_height_m, result.length_m, tilt_deg);
   if (result.interpolated_slices > 0)
     std::printf(
         "  note: %zu slice(s) had fewer than %zu points; their axis point is interpolated\n",

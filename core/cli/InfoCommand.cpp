@@ -104,7 +104,9 @@ int describeTiff3D(const fs::path& path) {
         "  camera %d: %dx%d, fx %.1f fy %.1f cx %.1f cy %.1f, at (%.3f, %.3f, %.3f) m, %zu depth "
         "pixels (%.1f %%), z %.2f .. %.2f m%s\n",
         cam.index, k.width, k.height, k.fx, k.fy, k.cx, k.cy, t.x(), t.y(), t.z(), valid,
-        cam.depth_m.empty() ? 0.0 : 100.0 * static_cast<double>(valid) / static_cast<double>(cam.depth_m.size()),
+        cam.depth_m.empty()
+            ? 0.0
+            : 100.0 * static_cast<double>(valid) / static_cast<double>(cam.depth_m.size()),
         static_cast<double>(zmin), static_cast<double>(zmax), cam.rgb.empty() ? "" : ", colour");
   }
   printBounds("extent (rig)", bounds(pointsInRigFrame(frame)));
@@ -118,7 +120,8 @@ int describeTiff3D(const fs::path& path) {
 
 bool hasExtension(const fs::path& p, std::initializer_list<const char*> exts) {
   std::string e = p.extension().string();
-  for (char& ch : e) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  for (char& ch : e)
+    ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   for (const char* x : exts)
     if (e == x) return true;
   return false;

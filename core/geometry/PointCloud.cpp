@@ -6,13 +6,15 @@ namespace sw {
 
 void PointCloud::rebase(const Eigen::Vector3d& new_origin) {
   const Eigen::Vector3d shift = origin - new_origin;
-  for (auto& p : points) p = (p.cast<double>() + shift).cast<float>();
+  for (auto& p : points)
+    p = (p.cast<double>() + shift).cast<float>();
   origin = new_origin;
 }
 
 Bounds3d bounds(const PointCloud& cloud) {
   Bounds3d b;
-  for (std::size_t i = 0; i < cloud.size(); ++i) b.extend(cloud.absolute(i));
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    b.extend(cloud.absolute(i));
   return b;
 }
 

@@ -16,9 +16,9 @@ namespace sw {
 
 struct PointCloud {
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-  std::vector<Eigen::Vector3f> points;             // relative to origin
-  std::vector<float> intensity;                    // empty, or one per point
-  std::vector<std::array<std::uint8_t, 3>> rgb;    // empty, or one per point
+  std::vector<Eigen::Vector3f> points;           // relative to origin
+  std::vector<float> intensity;                  // empty, or one per point
+  std::vector<std::array<std::uint8_t, 3>> rgb;  // empty, or one per point
 
   std::size_t size() const { return points.size(); }
   bool empty() const { return points.empty(); }

@@ -8,7 +8,8 @@ std::array<double, 16> toRowMajor(const Pose& T) {
   std::array<double, 16> m{};
   const Eigen::Matrix4d M = T.matrix();
   for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) m[static_cast<std::size_t>(4 * r + c)] = M(r, c);
+    for (int c = 0; c < 4; ++c)
+      m[static_cast<std::size_t>(4 * r + c)] = M(r, c);
   return m;
 }
 
@@ -21,7 +22,8 @@ std::optional<Pose> poseFromRowMajor(const std::array<double, 16>& m, std::strin
     if (!std::isfinite(v)) return fail("contains a non-finite number");
   Eigen::Matrix4d M;
   for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) M(r, c) = m[static_cast<std::size_t>(4 * r + c)];
+    for (int c = 0; c < 4; ++c)
+      M(r, c) = m[static_cast<std::size_t>(4 * r + c)];
   if (std::abs(M(3, 0)) > 1e-9 || std::abs(M(3, 1)) > 1e-9 || std::abs(M(3, 2)) > 1e-9 ||
       std::abs(M(3, 3) - 1.0) > 1e-9)
     return fail("last row is not 0 0 0 1");
@@ -35,7 +37,9 @@ std::optional<Pose> poseFromRowMajor(const std::array<double, 16>& m, std::strin
   return T;
 }
 
-double rotationAngle(const Pose& T) { return Eigen::AngleAxisd(T.rotation()).angle(); }
+double rotationAngle(const Pose& T) {
+  return Eigen::AngleAxisd(T.rotation()).angle();
+}
 
 Pose poseFromXyzRpy(const Eigen::Vector3d& t, double roll, double pitch, double yaw) {
   Pose T = Pose::Identity();

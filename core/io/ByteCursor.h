@@ -73,7 +73,8 @@ class ByteCursor {
   static T byteswapValue(T v) {
     std::byte raw[sizeof(T)];
     std::memcpy(raw, &v, sizeof(T));
-    for (std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(raw[i], raw[sizeof(T) - 1 - i]);
+    for (std::size_t i = 0; i < sizeof(T) / 2; ++i)
+      std::swap(raw[i], raw[sizeof(T) - 1 - i]);
     std::memcpy(&v, raw, sizeof(T));
     return v;
   }

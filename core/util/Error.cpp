@@ -29,6 +29,8 @@ InputError::InputError(std::string file, InputLocation where, std::string proble
 InputError::InputError(std::string file, std::string problem)
     : InputError(std::move(file), InputLocation{}, std::move(problem)) {}
 
-std::string displayName(const std::filesystem::path& p) { return p.string(); }
+std::string displayName(const std::filesystem::path& p) {
+  return p.string();
+}
 
 }  // namespace sw

@@ -64,7 +64,9 @@ void writeFileAtomically(const fs::path& path, const std::function<void(std::ost
 }
 
 void writeTextAtomically(const fs::path& path, const std::string& text) {
-  writeFileAtomically(path, [&](std::ostream& out) { out.write(text.data(), static_cast<std::streamsize>(text.size())); });
+  writeFileAtomically(path, [&](std::ostream& out) {
+    out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  });
 }
 
 StagedDirectory::StagedDirectory(fs::path final_path, std::string marker)
@@ -74,7 +76,8 @@ StagedDirectory::StagedDirectory(fs::path final_path, std::string marker)
     if (!fs::is_directory(final_))
       throw UsageError(displayName(final_) + " exists and is not a directory");
     if (!fs::is_empty(final_) && !fs::exists(final_ / marker))
-      throw UsageError(displayName(final_) + " exists and is not an earlier output of this command (no " + marker +
+      throw UsageError(displayName(final_) +
+                       " exists and is not an earlier output of this command (no " + marker +
                        "); choose another --out or remove it");
   }
   const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");

@@ -16,7 +16,11 @@ using LogSink = std::function<void(LogLevel, std::string_view)>;
 void setLogSink(LogSink sink);
 void log(LogLevel level, std::string_view message);
 
-inline void logInfo(std::string_view m) { log(LogLevel::Info, m); }
-inline void logWarning(std::string_view m) { log(LogLevel::Warning, m); }
+inline void logInfo(std::string_view m) {
+  log(LogLevel::Info, m);
+}
+inline void logWarning(std::string_view m) {
+  log(LogLevel::Warning, m);
+}
 
 }  // namespace sw

@@ -10,7 +10,9 @@ namespace {
 
 using test::runCommand;
 
-std::string exe() { return SHAFTWATCH_EXE; }
+std::string exe() {
+  return SHAFTWATCH_EXE;
+}
 
 TEST(Cli, HelpListsEveryCommand) {
   const auto r = runCommand(exe() + " --help");
@@ -50,7 +52,8 @@ TEST(Cli, LaterEnginesSaySoPlainly) {
 TEST(Cli, InfoOnAMissingPathNamesIt) {
   const auto r = runCommand(exe() + " info /nonexistent/shaft");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("/nonexistent/shaft: no such file or directory"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("/nonexistent/shaft: no such file or directory"), std::string::npos)
+      << r.err;
 }
 
 TEST(Cli, InfoOnADirectoryWithoutCampaign) {
@@ -142,7 +145,8 @@ TEST(Cli, ImportCloudMakesACampaign) {
   const auto r = runCommand(exe() + " import-cloud " + (tmp / "shaft.ply").string() + " --out " +
                             (tmp / "camp").string() + " --slice-height 1");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("slices of 1.000 m along 10.00 m of shaft axis"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("slices of 1.000 m along 10.00 m of shaft axis"), std::string::npos)
+      << r.out;
   const auto info = runCommand(exe() + " info " + (tmp / "camp").string());
   EXPECT_EQ(info.status, 0) << info.out;
   EXPECT_NE(info.out.find("20000 in all"), std::string::npos) << info.out;

@@ -32,7 +32,8 @@ std::string lasFile(std::uint32_t declared, const std::vector<std::array<std::in
   h[104] = 0;
   put(105, std::uint16_t{20});
   put(107, declared);
-  for (int k = 0; k < 3; ++k) put(131 + 8 * k, 0.001);
+  for (int k = 0; k < 3; ++k)
+    put(131 + 8 * k, 0.001);
   put(155, 654000.0);
   put(163, 5712000.0);
   put(171, 0.0);
@@ -77,8 +78,9 @@ const std::string kPlyHeader =
 INSTANTIATE_TEST_SUITE_P(
     Formats, InfoReaders,
     ::testing::Values(
-        ReaderCase{"good.ply", "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
-                               "property float y\nproperty float z\nend_header\n1 2 3\n4 5 6\n",
+        ReaderCase{"good.ply",
+                   "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
+                   "property float y\nproperty float z\nend_header\n1 2 3\n4 5 6\n",
                    0, "points             2"},
         ReaderCase{"short.ply", kPlyHeader + std::string(20, '\0'), 2,
                    "byte 128: file ends after 1 of 10 declared vertices"},
@@ -93,7 +95,8 @@ INSTANTIATE_TEST_SUITE_P(
                    0, "points             2"},
         ReaderCase{"short.pcd",
                    "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\n"
-                   "HEIGHT 1\nPOINTS 3\nDATA binary\n" + std::string(10, '\0'),
+                   "HEIGHT 1\nPOINTS 3\nDATA binary\n" +
+                       std::string(10, '\0'),
                    2, "byte 96: truncated data: the header declares 3 points of 12 bytes"},
         ReaderCase{"good.las", lasFile(2, {{321123, 345678, -812001}, {1, 2, 3}}), 0,
                    "points             2"},

@@ -62,8 +62,10 @@ TEST(Campaign, BothEpochsShareOneOriginAtMineGridCoordinates) {
   const Eigen::Vector3f in_a = (a.T_world_sensor.inverse() * wall_world).cast<float>();
   const Eigen::Vector3f in_b = (b.T_world_sensor.inverse() * wall_world).cast<float>();
   const Pose T_local_world = localFromWorld(origin);
-  const Eigen::Vector3f local_a = ((T_local_world * a.T_world_sensor) * in_a.cast<double>()).cast<float>();
-  const Eigen::Vector3f local_b = ((T_local_world * b.T_world_sensor) * in_b.cast<double>()).cast<float>();
+  const Eigen::Vector3f local_a =
+      ((T_local_world * a.T_world_sensor) * in_a.cast<double>()).cast<float>();
+  const Eigen::Vector3f local_b =
+      ((T_local_world * b.T_world_sensor) * in_b.cast<double>()).cast<float>();
   EXPECT_LT((local_a - local_b).norm(), 1e-5f);  // metres: 0.01 mm
   EXPECT_LT((local_a.cast<double>() + origin - wall_world).norm(), 1e-5);
 }
@@ -91,7 +93,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadCampaign{"{\"format\": ", "byte 12: not valid JSON"},
         BadCampaign{"[]", "top level must be a JSON object"},
         BadCampaign{R"({"format": "shaftwatch-campaign", "version": 1e400})", "not usable JSON"},
-        BadCampaign{R"({"format": "other", "version": 1})", "format: is not \"shaftwatch-campaign\""},
+        BadCampaign{R"({"format": "other", "version": 1})",
+                    "format: is not \"shaftwatch-campaign\""},
         BadCampaign{R"({"format": "shaftwatch-campaign", "version": 2})",
                     "version: version 2 is not supported"},
         BadCampaign{R"({"format": "shaftwatch-campaign", "version": 1, "sensor": {"model": "x"},

@@ -60,7 +60,8 @@ void expectFollowsAxis(const SyntheticShaft& shaft, const ImportCloudResult& r) 
     const Eigen::Vector3d q = shaft.axis(s);
     worst_offset = std::max(worst_offset, (p - q).head<2>().norm());
     const Eigen::Vector3d up = slice.T_world_sensor.linear().col(2);
-    worst_angle = std::max(worst_angle, std::acos(std::min(1.0, up.dot(-shaft.axisDirectionDown(s)))));
+    worst_angle =
+        std::max(worst_angle, std::acos(std::min(1.0, up.dot(-shaft.axisDirectionDown(s)))));
     if (!slice.axis_interpolated) {
       EXPECT_NEAR(slice.radius_m, shaft.radius, 0.01);
     }
@@ -98,10 +99,12 @@ TEST(ImportCloud, KeepsMillimetresAtMineGridCoordinates) {
   Bounds3d in = bounds(cloud), out;
   for (const ImportedSlice& slice : r.slices) {
     total += slice.points_sensor.size();
-    for (const auto& p : slice.points_sensor.points) out.extend(slice.T_world_sensor * p.cast<double>());
+    for (const auto& p : slice.points_sensor.points)
+      out.extend(slice.T_world_sensor * p.cast<double>());
   }
   EXPECT_EQ(total, cloud.size());
-  worst = std::max((in.min - out.min).cwiseAbs().maxCoeff(), (in.max - out.max).cwiseAbs().maxCoeff());
+  worst =
+      std::max((in.min - out.min).cwiseAbs().maxCoeff(), (in.max - out.max).cwiseAbs().maxCoeff());
   EXPECT_LT(worst, 0.0005);
 }
 
@@ -122,7 +125,8 @@ TEST(ImportCloud, WritesACampaignThatReadsBack) {
   EXPECT_LT((s.extent_world.max - b.max).cwiseAbs().maxCoeff(), 0.0005);
   // No staging directory is left behind.
   std::size_t entries = 0;
-  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(tmp.path())) ++entries;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(tmp.path()))
+    ++entries;
   EXPECT_EQ(entries, 1u);
 }
 
