@@ -3,5 +3,4 @@
 
 #include "core/cli/Commands.h"
 
-namespace sw::cli {
-}  // namespace sw::cli
+namespace sw::cli {}  // namespace sw::cli

@@ -228,6 +228,10 @@ Wall::Wall(CrossSection section, ShaftAxis axis, SurfaceNoise texture, std::vect
       speed * (1 + kappa * (texture_.slopeBoundU() + bump_su)) + texture_.slopeBoundZ() + bump_sz;
 }
 
+double Wall::maxInwardBand(const CrossSection& section, const ShaftAxis& axis) {
+  return 0.9 * section.cornerRadius() - kNearMargin - kMaxNearStep * (1 + axis.slopeBound());
+}
+
 bool Wall::nearBump(double u, double z) const {
   for (const WallBump& b : bumps_) {
     if (std::abs(z - b.z0) < b.half_z + kBumpReach &&

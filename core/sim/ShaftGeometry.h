@@ -119,6 +119,9 @@ class Wall {
   const std::vector<WallBump>& bumps() const { return bumps_; }
   // How far inside the base section the wall can reach (m).
   double inwardBand() const { return inward_band_; }
+  // The largest inward reach the ray caster supports for this section and axis (the Lipschitz
+  // band must stay inside the rounded corners, where the arc length stays continuous).
+  static double maxInwardBand(const CrossSection& section, const ShaftAxis& axis);
 
  private:
   CrossSection section_;

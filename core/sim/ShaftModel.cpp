@@ -225,7 +225,11 @@ ShaftModel buildShaftModel(const SimConfig& c, const std::string& config_name) {
   for (const ChangeSpec& ch : c.changes)
     if (ch.type == ChangeType::Bulge) max_gain = std::max(max_gain, ch.displacement_m);
   const double band = texture.amplitudeBound() + max_gain;
-  if (band + 0.15 > 0.9 * section.cornerRadius())
+  if (axis.slopeBound() > 0.5)
+    fail("meander_amplitude_m", "makes the axis too steep (slope " +
+                                    std::to_string(axis.slopeBound()) +
+                                    "); lower it or raise meander_wavelength_m");
+  if (band + 0.1 > Wall::maxInwardBand(section, axis))
     fail(c.shape == ShaftShape::Circle ? "radius_m" : "corner_radius_m",
          "too small for the wall undulation, roughness and bulges (they reach " +
              std::to_string(band) + " m inwards)");
@@ -253,6 +257,7 @@ ShaftModel buildShaftModel(const SimConfig& c, const std::string& config_name) {
   std::vector<std::size_t> bump_change;  // change index of each bump
   std::vector<std::size_t> removed;      // solids missing in the current scene
   std::vector<Solid> added;
+  std::vector<std::size_t> carrying;  // bunton segments with a fallen block on them
   ShaftModel model;
   model.bunton_depths_m = layout.depths;
   model.changes.resize(c.changes.size());
@@ -304,6 +309,8 @@ ShaftModel buildShaftModel(const SimConfig& c, const std::string& config_name) {
       const BuntonSegment& seg = findSegment(ch, i);
       if (std::find(removed.begin(), removed.end(), seg.solid) != removed.end())
         fail(changeKey(i), "this bunton segment is already missing");
+      if (std::find(carrying.begin(), carrying.end(), seg.solid) != carrying.end())
+        fail(changeKey(i), "a fallen block lies on this bunton segment");
       removed.push_back(seg.solid);
       truth.gain = false;
       truth.max_displacement_m = w;
@@ -313,6 +320,9 @@ ShaftModel buildShaftModel(const SimConfig& c, const std::string& config_name) {
                           " m depth, " + segmentName(ch.segment) + " segment";
     } else {
       const BuntonSegment& seg = findSegment(ch, i);
+      if (std::find(removed.begin(), removed.end(), seg.solid) != removed.end())
+        fail(changeKey(i), "this bunton segment is missing; the block cannot lie on it");
+      carrying.push_back(seg.solid);
       const Solid& bunton = layout.solids[seg.solid];
       const Eigen::Vector3d& bs = ch.block_size_m;
       Pose T = Pose::Identity();
@@ -394,7 +404,7 @@ ShaftModel buildShaftModel(const SimConfig& c, const std::string& config_name) {
                                         (h.y() - 1e-3) * (e / 2.0 - 1),
                                         (h.z() - 1e-3) * (f / 2.0 - 1));
             const Eigen::Vector3d p = s.T_world_local * local;
-            if (!model.reference.isFree(p))
+            if (!model.reference.isFree(p) || wall_cur.implicit(p) >= 0)
               fail(changeKey(i),
                    "the fallen block does not fit there (it meets the wall or "
                    "another installation); change offset_m, segment or size_m");

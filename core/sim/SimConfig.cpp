@@ -406,6 +406,11 @@ void applyConfigFile(SimConfig& config, const std::string& path) {
     std::string what = e.what();
     if (const auto p = what.find("parse error"); p != std::string::npos) what = what.substr(p);
     throw InputError(displayName(path), InputLocation::atByte(e.byte), "not valid JSON: " + what);
+  } catch (const json::exception& e) {
+    // Numbers out of double range are reported as out_of_range, not as parse errors.
+    std::string what = e.what();
+    if (const auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+    throw InputError(displayName(path), "not valid JSON: " + what);
   }
   applyConfigJson(config, doc, displayName(path));
 }

@@ -111,6 +111,15 @@ SimulationSummary simulate(const SimConfig& config, const fs::path& out_dir, Pro
   if (out.empty()) throw UsageError("--out needs a directory name");
   if (!replaceable(out)) throw UsageError(refusal(out));
 
+  // Per-frame buffers grow with these products; keep a frame within a few hundred megabytes.
+  constexpr long long kMaxRaysPerFrame = 1LL << 22;
+  if (static_cast<long long>(config.points_azimuth_count) * config.points_elevation_count >
+      kMaxRaysPerFrame)
+    throw InputError(config_name, InputLocation::atKey("points_elevation_count"),
+                     "points_azimuth_count x points_elevation_count exceeds 4194304 rays a frame");
+  if (static_cast<long long>(config.camera_width) * config.camera_height > kMaxRaysPerFrame)
+    throw InputError(config_name, InputLocation::atKey("camera_height"),
+                     "camera_width x camera_height exceeds 4194304 pixels a camera");
   const ShaftModel model = buildShaftModel(config, config_name);
   const ShaftAxis axis = makeShaftAxis(config);
   const Trajectory reference = makeTrajectory(config, axis, CampaignRole::Reference);

@@ -126,7 +126,7 @@ json truthToJson(const SimConfig& config, const ShaftModel& model, const Traject
   std::vector<Pose> in_ref;
   in_ref.reserve(current.size());
   for (std::size_t i = 0; i < current.size(); ++i)
-    in_ref.push_back(warp.at(current.depth_m[i] + 2.0) * current.T_world_sensor_true[i]);
+    in_ref.push_back(warp.at(current.depth_m[i]) * current.T_world_sensor_true[i]);
   j["current_T_world_sensor_in_ref"] = poses(in_ref);
   j["drift_at_bottom"] = {{"reference", drift(reference, config.reference)},
                           {"current", drift(current, config.current)}};
@@ -163,6 +163,11 @@ Truth parseTruth(std::string_view text, const std::string& name) {
     std::string what = e.what();
     if (const auto p = what.find("parse error"); p != std::string::npos) what = what.substr(p);
     throw InputError(name, InputLocation::atByte(e.byte), "not valid JSON: " + what);
+  } catch (const json::exception& e) {
+    // Numbers out of double range are reported as out_of_range, not as parse errors.
+    std::string what = e.what();
+    if (const auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
+    throw InputError(name, "not valid JSON: " + what);
   }
   if (!doc.is_object()) r.fail("", "the top level must be a JSON object");
   const json& format = r.member(doc, "format", "format");

@@ -97,6 +97,15 @@ TEST(SimConfig, FileErrorsNameTheFile) {
     EXPECT_NE(what.find(": not valid JSON: parse error"), std::string::npos) << what;
   }
   EXPECT_THROW(applyConfigFile(c, (tmp / "missing.json").string()), InputError);
+  // A number beyond double range is a JSON error too, not a crash.
+  test::writeFile(tmp / "huge.json", "{\"radius_m\": 1e999}");
+  try {
+    applyConfigFile(c, (tmp / "huge.json").string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              (tmp / "huge.json").string() + ": not valid JSON: number overflow parsing '1e999'");
+  }
 }
 
 TEST(SimConfig, UnknownPresetListsThePresets) {

@@ -93,6 +93,9 @@ void checkDisplacements(const std::string& preset) {
 TEST(SimTruth, RaysDifferByTheMaxDisplacementInsideEachBoxDemo) {
   checkDisplacements("demo");
 }
+TEST(SimTruth, RaysDifferByTheMaxDisplacementInsideEachBoxSurvey122) {
+  checkDisplacements("survey122");
+}
 TEST(SimTruth, RaysDifferByTheMaxDisplacementInsideEachBoxRect60) {
   checkDisplacements("rect60");
 }
@@ -143,6 +146,9 @@ TEST(SimTruth, HitPointsDifferOnlyInsideTheBoxesDemo) {
 }
 TEST(SimTruth, HitPointsDifferOnlyInsideTheBoxesRect60) {
   checkDifferencesOnlyInBoxes("rect60");
+}
+TEST(SimTruth, HitPointsDifferOnlyInsideTheBoxesSurvey122) {
+  checkDifferencesOnlyInBoxes("survey122");
 }
 
 TEST(SimTruth, BoxesSitWhereTheChangesWereAsked) {
@@ -220,6 +226,16 @@ TEST(SimTruth, BadChangesAreRefusedWithTheirKey) {
     EXPECT_STREQ(e.what(),
                  "my.json: changes[1]: overlaps changes[0]; wall changes must have separate "
                  "footprints");
+  }
+  c = presetConfig("demo", 1);
+  c.changes[4].level = 4;  // onto the segment that changes[3] removes
+  c.changes[4].segment = 2;
+  try {
+    buildShaftModel(c, "my.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "my.json: changes[4]: this bunton segment is missing; the block cannot lie on it");
   }
   c = presetConfig("demo", 1);
   c.changes[4].segment = 1;  // the middle segment: the block would hit the guide rail
