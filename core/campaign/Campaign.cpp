@@ -4,62 +4,13 @@
 
 #include "core/util/Error.h"
 #include "core/util/FileIO.h"
+#include "core/util/JsonReader.h"
 
 namespace sw {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-// Each check names the key path of the value it looks at, so messages read
-// "campaign.json: frames[3].T_world_sensor: rotation part is not orthonormal".
-class Reader {
- public:
-  explicit Reader(std::string name) : name_(std::move(name)) {}
-
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    throw InputError(name_, InputLocation::atKey(key), problem);
-  }
-
-  const json& member(const json& obj, const std::string& key, const std::string& path) const {
-    const auto it = obj.find(key);
-    if (it == obj.end()) fail(path, "missing key \"" + key + "\"");
-    return *it;
-  }
-
-  std::string string(const json& v, const std::string& path) const {
-    if (!v.is_string()) fail(path, "must be a string, not " + std::string(v.type_name()));
-    return v.get<std::string>();
-  }
-
-  std::string optionalString(const json& obj, const std::string& key,
-                             const std::string& path) const {
-    const auto it = obj.find(key);
-    return it == obj.end() || it->is_null() ? std::string() : string(*it, path + key);
-  }
-
-  double number(const json& v, const std::string& path) const {
-    if (!v.is_number()) fail(path, "must be a number, not " + std::string(v.type_name()));
-    const double x = v.get<double>();
-    if (!std::isfinite(x)) fail(path, "must be finite");
-    return x;
-  }
-
-  Pose pose(const json& v, const std::string& path) const {
-    if (!v.is_array() || v.size() != 16)
-      fail(path, "must be an array of 16 numbers (a 4x4 matrix, row by row)");
-    std::array<double, 16> m{};
-    for (std::size_t i = 0; i < 16; ++i)
-      m[i] = number(v[i], path + "[" + std::to_string(i) + "]");
-    std::string why;
-    const auto T = poseFromRowMajor(m, &why);
-    if (!T) fail(path, why);
-    return *T;
-  }
-
- private:
-  std::string name_;
-};
 
 json withoutKeys(const json& obj, std::initializer_list<const char*> keys) {
   json rest = json::object();
@@ -96,19 +47,8 @@ fs::path Campaign::framePath(std::size_t i) const {
 
 Campaign parseCampaign(std::string_view json_text, const std::string& name,
                        const fs::path& directory) {
-  const Reader r(name);
-  json doc;
-  try {
-    doc = json::parse(json_text.begin(), json_text.end());
-  } catch (const json::parse_error& e) {
-    // nlohmann reports "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
-    std::string what = e.what();
-    if (const auto p = what.find("parse error"); p != std::string::npos) what = what.substr(p);
-    throw InputError(name, InputLocation::atByte(e.byte), "not valid JSON: " + what);
-  } catch (const json::exception& e) {
-    // e.g. out_of_range for a number such as 1e400 that no double holds.
-    throw InputError(name, std::string("not usable JSON: ") + e.what());
-  }
+  const JsonReader r(name);
+  const json doc = parseJson(json_text, name);
   if (!doc.is_object()) r.fail("", "the top level must be a JSON object");
   if (r.string(r.member(doc, "format", "format"), "format") != "shaftwatch-campaign")
     r.fail("format", "is not \"shaftwatch-campaign\"; this is not a campaign file");

@@ -85,4 +85,15 @@ class ByteCursor {
   std::size_t offset_ = 0;
 };
 
+// Loads a little-endian value from a place the caller has already bounds-checked (hot loops over
+// records whose total size was checked once).
+template <typename T>
+T loadLittle(const std::byte* p) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  T v;
+  std::memcpy(&v, p, sizeof(T));
+  if constexpr (std::endian::native != std::endian::little) v = ByteCursor::byteswapValue(v);
+  return v;
+}
+
 }  // namespace sw

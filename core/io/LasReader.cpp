@@ -54,13 +54,6 @@ std::uint16_t minHeaderSize(int minor) {
   return minor <= 2 ? 227 : minor == 3 ? 235 : 375;
 }
 
-template <typename T>
-T loadLittle(const std::byte* p) {
-  T v;
-  std::memcpy(&v, p, sizeof(T));
-  if constexpr (std::endian::native != std::endian::little) v = ByteCursor::byteswapValue(v);
-  return v;
-}
 
 std::string formatNumber(double v) {
   char buf[32];

@@ -114,13 +114,6 @@ std::optional<Scalar> scalarOf(char type, std::size_t size) {
   }
 }
 
-template <typename T>
-T loadLittle(const std::byte* p) {
-  T v;
-  std::memcpy(&v, p, sizeof(T));
-  if constexpr (std::endian::native != std::endian::little) v = ByteCursor::byteswapValue(v);
-  return v;
-}
 
 // PCL writes binary data in the writer's byte order; every PCD seen in practice is little-endian.
 double loadScalar(const std::byte* p, Scalar s) {

@@ -119,14 +119,6 @@ struct Header {
   std::uint64_t data_line = 1;            // its line number, for ascii messages
 };
 
-// Quotes a token for a message, cut short and with unprintable bytes shown as '?'.
-std::string shown(std::string_view s) {
-  std::string out = "\"";
-  for (std::size_t i = 0; i < s.size() && i < 40; ++i)
-    out += (s[i] >= 0x20 && s[i] < 0x7f) ? s[i] : '?';
-  if (s.size() > 40) out += "...";
-  return out + "\"";
-}
 
 bool isSpace(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
@@ -222,7 +214,7 @@ class HeaderParser {
 
   PlyType type(std::string_view s, std::uint64_t line_no) const {
     const auto t = plyTypeFromName(s);
-    if (!t) fail(line_no, "unknown property type " + shown(s));
+    if (!t) fail(line_no, "unknown property type " + quotedToken(s));
     return *t;
   }
 
@@ -248,7 +240,7 @@ class HeaderParser {
       else if (fmt == "binary_big_endian")
         h.encoding = PlyEncoding::BinaryBigEndian;
       else
-        fail(line_no, "unknown format " + shown(fmt) +
+        fail(line_no, "unknown format " + quotedToken(fmt) +
                           " (expected ascii, binary_little_endian or binary_big_endian)");
       return false;
     }
@@ -258,7 +250,7 @@ class HeaderParser {
       if (!tok.next(el_name) || !tok.next(count))
         fail(line_no, "element line needs a name and a count");
       const auto n = parseUnsigned(count);
-      if (!n) fail(line_no, "element count " + shown(count) + " is not a non-negative integer");
+      if (!n) fail(line_no, "element count " + quotedToken(count) + " is not a non-negative integer");
       if (el_name == "vertex" && std::any_of(h.elements.begin(), h.elements.end(),
                                              [](const Element& e) { return e.name == "vertex"; }))
         fail(line_no, "second vertex element");
@@ -286,7 +278,7 @@ class HeaderParser {
       h.elements.back().properties.push_back(std::move(p));
       return false;
     }
-    fail(line_no, "unknown header keyword " + shown(kw));
+    fail(line_no, "unknown header keyword " + quotedToken(kw));
   }
 
   // "comment origin X Y Z" is what writePly writes for a cloud with a non-zero origin. Other
@@ -323,7 +315,7 @@ VertexLayout assignRoles(Element& vertex, const std::string& name, std::uint64_t
     if (p.is_list) {
       if (r == Role::X || r == Role::Y || r == Role::Z)
         throw InputError(name, InputLocation::atLine(line),
-                         "vertex property " + shown(p.name) + " is a list, not a number");
+                         "vertex property " + quotedToken(p.name) + " is a list, not a number");
       continue;
     }
     p.role = r;
@@ -448,7 +440,7 @@ double readScalar(ByteCursor& c, PlyType t, std::endian order) {
 bool skipList(ByteCursor& c, const Property& p, std::endian order) {
   if (c.remaining() < sizeOf(p.count_type)) return false;
   const double n = readScalar(c, p.count_type, order);
-  if (n < 0) c.fail(c.offset() - sizeOf(p.count_type), "negative list length in " + shown(p.name));
+  if (n < 0) c.fail(c.offset() - sizeOf(p.count_type), "negative list length in " + quotedToken(p.name));
   // Compared as double first: a uint64 count near 2^64 does not convert back to an integer.
   if (n > static_cast<double>(c.remaining() / sizeOf(p.type))) return false;
   c.skip(static_cast<std::size_t>(n) * sizeOf(p.type), "list items");
@@ -459,7 +451,7 @@ void skipBinaryElement(ByteCursor& c, const Element& e, std::endian order) {
   const std::size_t size = e.minBinarySize();
   if (size == 0) return;  // an element without properties takes no bytes
   const auto truncated = [&](std::uint64_t done) {
-    c.fail("file ends inside element " + shown(e.name) + " (after " + std::to_string(done) +
+    c.fail("file ends inside element " + quotedToken(e.name) + " (after " + std::to_string(done) +
            " of " + std::to_string(e.count) + " declared)");
   };
   if (!e.hasList()) {
@@ -554,12 +546,12 @@ void readAsciiVertices(LineReader& lines, const Element& v, VertexSink& sink,
     Tokens tokens(line);
     // `item` says whether the value is an item of the list property p rather than p itself.
     const auto number = [&](const Property& p, bool item) {
-      const auto what = [&] { return (item ? "an item of list " : "") + shown(p.name); };
+      const auto what = [&] { return (item ? "an item of list " : "") + quotedToken(p.name); };
       if (!tokens.next(tok))
         fail(lines.line(),
              "too few values for vertex " + std::to_string(i) + " (missing " + what() + ")");
       const auto x = parseDouble(tok);
-      if (!x) fail(lines.line(), "non-numeric value " + shown(tok) + " for " + what());
+      if (!x) fail(lines.line(), "non-numeric value " + quotedToken(tok) + " for " + what());
       return *x;
     };
     for (const Property& p : v.properties) {
@@ -569,13 +561,13 @@ void readAsciiVertices(LineReader& lines, const Element& v, VertexSink& sink,
         continue;
       }
       if (!(x >= 0 && x == std::floor(x)))
-        fail(lines.line(), "list length " + shown(tok) + " is not a non-negative integer");
+        fail(lines.line(), "list length " + quotedToken(tok) + " is not a non-negative integer");
       // Bounded by the tokens on this line: number() fails when they run out.
       for (double k = 0; k < x; ++k)
         number(p, true);
     }
     if (tokens.next(tok))
-      fail(lines.line(), "more values than the header declares for a vertex (" + shown(tok) +
+      fail(lines.line(), "more values than the header declares for a vertex (" + quotedToken(tok) +
                              " is one too many)");
     sink.add(values, i, InputLocation::atLine(lines.line()));
   }
@@ -600,7 +592,7 @@ PointCloud parsePly(std::span<const std::byte> bytes, const std::string& name,
       for (std::uint64_t i = 0; i < it->count; ++i)
         if (!lines.next(line))
           throw InputError(name, InputLocation::atLine(lines.line()),
-                           "file ends inside element " + shown(it->name) + " (after " +
+                           "file ends inside element " + quotedToken(it->name) + " (after " +
                                std::to_string(i) + " of " + std::to_string(it->count) +
                                " declared)");
     }

@@ -46,13 +46,6 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::string shown(std::string_view s) {
-  std::string out = "\"";
-  for (std::size_t i = 0; i < s.size() && i < 40; ++i)
-    out += (s[i] >= 0x20 && s[i] < 0x7f) ? s[i] : '?';
-  if (s.size() > 40) out += "...";
-  return out + "\"";
-}
 
 std::optional<double> parseNumber(std::string_view s) {
   if (s.size() > 1 && s[0] == '+') s.remove_prefix(1);
@@ -260,7 +253,7 @@ class XyzParser {
       const auto v = parseNumber(fields_.f[k]);
       if (!v) {
         std::string problem =
-            "non-numeric field " + shown(fields_.f[k]) + " in column " + std::to_string(k + 1);
+            "non-numeric field " + quotedToken(fields_.f[k]) + " in column " + std::to_string(k + 1);
         if (sep_ == ';' && fields_.f[k].find(',') != std::string_view::npos)
           problem += " (decimal commas are not supported)";
         fail(problem);
@@ -289,7 +282,7 @@ class XyzParser {
       if (isByte(v)) {
         rgb[k] = static_cast<std::uint8_t>(v);
       } else if (c.rgb_named) {
-        fail("colour value " + shown(fields_.f[c.rgb[k]]) + " is not an integer 0..255");
+        fail("colour value " + quotedToken(fields_.f[c.rgb[k]]) + " is not an integer 0..255");
       } else {  // not colours after all
         rgb_ok_ = false;
         rgb_.clear();

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/util/Error.h"
+#include "core/util/JsonReader.h"
 #include "core/util/FileIO.h"
 
 namespace sw::sim {
@@ -399,19 +400,7 @@ void applyConfigJson(SimConfig& config, const json& overrides, const std::string
 
 void applyConfigFile(SimConfig& config, const std::string& path) {
   const MappedFile file(path);
-  json doc;
-  try {
-    doc = json::parse(file.text().begin(), file.text().end());
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    if (const auto p = what.find("parse error"); p != std::string::npos) what = what.substr(p);
-    throw InputError(displayName(path), InputLocation::atByte(e.byte), "not valid JSON: " + what);
-  } catch (const json::exception& e) {
-    // Numbers out of double range are reported as out_of_range, not as parse errors.
-    std::string what = e.what();
-    if (const auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
-    throw InputError(displayName(path), "not valid JSON: " + what);
-  }
+  const json doc = parseJson(file.text(), displayName(path));
   applyConfigJson(config, doc, displayName(path));
 }
 

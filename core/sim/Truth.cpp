@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/util/Error.h"
+#include "core/util/JsonReader.h"
 #include "core/util/FileIO.h"
 
 namespace sw::sim {
@@ -36,59 +37,6 @@ json drift(const Trajectory& t, const CampaignParams& p) {
           {"lateral_bearing_deg", p.lateral_drift_bearing_deg},
           {"at_depth_m", t.depth_m.back()}};
 }
-
-class Reader {
- public:
-  explicit Reader(std::string name) : name_(std::move(name)) {}
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    throw InputError(name_, InputLocation::atKey(key), problem);
-  }
-  const json& member(const json& obj, const std::string& key, const std::string& path) const {
-    const auto it = obj.find(key);
-    if (it == obj.end()) fail(path, "missing key \"" + key + "\"");
-    return *it;
-  }
-  double number(const json& v, const std::string& path) const {
-    if (!v.is_number()) fail(path, "must be a number, not " + std::string(v.type_name()));
-    const double x = v.get<double>();
-    if (!std::isfinite(x)) fail(path, "must be finite");
-    return x;
-  }
-  Eigen::Vector3d vec3(const json& v, const std::string& path) const {
-    if (!v.is_array() || v.size() != 3) fail(path, "must be an array of 3 numbers");
-    return {number(v[0], path + "[0]"), number(v[1], path + "[1]"), number(v[2], path + "[2]")};
-  }
-  Eigen::Matrix3d axes(const json& v, const std::string& path) const {
-    if (!v.is_array() || v.size() != 3) fail(path, "must be an array of 3 unit rows");
-    Eigen::Matrix3d m;
-    for (int r = 0; r < 3; ++r)
-      m.row(r) = vec3(v[static_cast<std::size_t>(r)], path + "[" + std::to_string(r) + "]");
-    if ((m * m.transpose() - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-4)
-      fail(path, "rows are not orthonormal");
-    return m;
-  }
-  std::vector<Pose> poses(const json& doc, const std::string& key) const {
-    const json& a = member(doc, key, key);
-    if (!a.is_array()) fail(key, "must be an array of poses");
-    std::vector<Pose> out;
-    out.reserve(a.size());
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      const std::string path = key + "[" + std::to_string(i) + "]";
-      if (!a[i].is_array() || a[i].size() != 16) fail(path, "must be an array of 16 numbers");
-      std::array<double, 16> m{};
-      for (std::size_t k = 0; k < 16; ++k)
-        m[k] = number(a[i][k], path);
-      std::string why;
-      const auto T = poseFromRowMajor(m, &why);
-      if (!T) fail(path, why);
-      out.push_back(*T);
-    }
-    return out;
-  }
-
- private:
-  std::string name_;
-};
 
 }  // namespace
 
@@ -155,20 +103,8 @@ json truthToJson(const SimConfig& config, const ShaftModel& model, const Traject
 }
 
 Truth parseTruth(std::string_view text, const std::string& name) {
-  const Reader r(name);
-  json doc;
-  try {
-    doc = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& e) {
-    std::string what = e.what();
-    if (const auto p = what.find("parse error"); p != std::string::npos) what = what.substr(p);
-    throw InputError(name, InputLocation::atByte(e.byte), "not valid JSON: " + what);
-  } catch (const json::exception& e) {
-    // Numbers out of double range are reported as out_of_range, not as parse errors.
-    std::string what = e.what();
-    if (const auto p = what.find("] "); p != std::string::npos) what = what.substr(p + 2);
-    throw InputError(name, "not valid JSON: " + what);
-  }
+  const JsonReader r(name);
+  const json doc = parseJson(text, name);
   if (!doc.is_object()) r.fail("", "the top level must be a JSON object");
   const json& format = r.member(doc, "format", "format");
   if (!format.is_string() || format.get<std::string>() != "shaftwatch-truth")

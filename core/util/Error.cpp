@@ -29,6 +29,14 @@ InputError::InputError(std::string file, InputLocation where, std::string proble
 InputError::InputError(std::string file, std::string problem)
     : InputError(std::move(file), InputLocation{}, std::move(problem)) {}
 
+std::string quotedToken(std::string_view token) {
+  std::string out = "\"";
+  for (std::size_t i = 0; i < token.size() && i < 40; ++i)
+    out += (token[i] >= 0x20 && token[i] < 0x7f) ? token[i] : '?';
+  if (token.size() > 40) out += "...";
+  return out + "\"";
+}
+
 std::string displayName(const std::filesystem::path& p) {
   return p.string();
 }

@@ -10,6 +10,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace sw {
 
@@ -52,6 +53,9 @@ class Cancelled : public std::runtime_error {
  public:
   Cancelled() : std::runtime_error("cancelled") {}
 };
+
+// Quotes a token from a file for a message: cut after 40 bytes, unprintable bytes as '?'.
+std::string quotedToken(std::string_view token);
 
 // The display name used for a path in messages.
 std::string displayName(const std::filesystem::path& p);

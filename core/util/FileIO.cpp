@@ -82,7 +82,12 @@ StagedDirectory::StagedDirectory(fs::path final_path, std::string marker)
   }
   const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");
   fs::create_directories(parent);
-  staging_ = parent / ("." + final_.filename().string() + ".partial-" + std::to_string(::getpid()));
+  // Built by appending: GCC 12 at -O3 reports a false -Wrestrict for "." + std::string&&.
+  std::string staging_name = ".";
+  staging_name += final_.filename().string();
+  staging_name += ".partial-";
+  staging_name += std::to_string(::getpid());
+  staging_ = parent / staging_name;
   std::error_code ec;
   fs::remove_all(staging_, ec);  // left by a killed run with the same pid
   fs::create_directory(staging_);

@@ -54,6 +54,10 @@ struct ReaderCase {
   const char* expected;  // in stdout for status 0, in stderr otherwise
 };
 
+void PrintTo(const ReaderCase& c, std::ostream* os) {
+  *os << c.file;
+}
+
 class InfoReaders : public ::testing::TestWithParam<ReaderCase> {};
 
 TEST_P(InfoReaders, DescribeOrRefuse) {

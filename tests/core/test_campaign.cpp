@@ -75,6 +75,10 @@ struct BadCampaign {
   const char* message;  // expected substring of the error
 };
 
+void PrintTo(const BadCampaign& c, std::ostream* os) {
+  *os << c.message;
+}
+
 class CampaignErrors : public ::testing::TestWithParam<BadCampaign> {};
 
 TEST_P(CampaignErrors, NameTheProblem) {
@@ -92,7 +96,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadCampaign{"{\"format\": ", "byte 12: not valid JSON"},
         BadCampaign{"[]", "top level must be a JSON object"},
-        BadCampaign{R"({"format": "shaftwatch-campaign", "version": 1e400})", "not usable JSON"},
+        BadCampaign{R"({"format": "shaftwatch-campaign", "version": 1e400})",
+                    "not valid JSON: number overflow parsing '1e400'"},
         BadCampaign{R"({"format": "other", "version": 1})",
                     "format: is not \"shaftwatch-campaign\""},
         BadCampaign{R"({"format": "shaftwatch-campaign", "version": 2})",
