@@ -69,7 +69,9 @@ void MainWindow::chooseCampaign(bool as_reference) {
 void MainWindow::refresh() {
   QString text;
   if (m_reference) text += describe(*m_reference, tr("Reference"));
-  if (m_current) text += describe(*m_current, tr("Current"));
+  if (m_current)
+    text +=
+        (text.isEmpty() ? QString() : QStringLiteral("\n")) + describe(*m_current, tr("Current"));
   if (text.isEmpty()) text = tr("Open a reference and a current campaign from the File menu.");
   m_description->setPlainText(text);
   m_status->setText(

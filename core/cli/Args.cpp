@@ -3,10 +3,20 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 #include "core/util/Error.h"
 
 namespace sw::cli {
+namespace {
+
+std::string shortNumber(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+}  // namespace
 
 Args::Args(const std::vector<std::string>& argv, const std::vector<OptionSpec>& specs,
            std::size_t min_positional, std::size_t max_positional) {
@@ -62,8 +72,8 @@ double Args::number(const std::string& name, double fallback, double min, double
   if (ec != std::errc() || ptr != v->data() + v->size() || !std::isfinite(x))
     throw UsageError(name + ": '" + *v + "' is not a number");
   if (x < min || x > max)
-    throw UsageError(name + ": " + *v + " is outside [" + std::to_string(min) + ", " +
-                     std::to_string(max) + "]");
+    throw UsageError(name + ": " + *v + " is outside [" + shortNumber(min) + ", " +
+                     shortNumber(max) + "]");
   return x;
 }
 

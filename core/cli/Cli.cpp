@@ -81,9 +81,9 @@ bool wantsCommandLine(int argc, char** argv) {
   const std::string first = argv[1];
   if (first == "--help" || first == "-h" || first == "--version" || first == "help") return true;
   if (findCommand(first) != nullptr) return true;
-  // `shaftwatch REFERENCE [CURRENT]` opens the window on two campaign directories, and Qt's own
-  // options (-platform ...) go to the GUI. Any other word is an unknown command: a usage error,
-  // not a reason to open a window.
+  // `shaftwatch REFERENCE [CURRENT]` opens the window on two campaign directories, and options
+  // (--screenshot, Qt's -platform ...) go to the GUI, which reports unknown ones itself. Any
+  // other word is an unknown command: a usage error, not a reason to open a window.
   std::error_code ec;
   if (std::filesystem::exists(first, ec)) return false;
   return first.empty() || first[0] != '-';

@@ -155,7 +155,7 @@ TEST(Cli, ImportCloudMakesACampaign) {
 TEST(Cli, ImportCloudRejectsABadSliceHeight) {
   const auto r = runCommand(exe() + " import-cloud x.ply --out y --slice-height -3");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("--slice-height: -3 is outside"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--slice-height: -3 is outside [0.01, 100]"), std::string::npos) << r.err;
 }
 
 }  // namespace
