@@ -244,7 +244,7 @@ ImportCloudResult sliceCloud(const PointCloud& cloud, const ImportCloudConfig& c
 Campaign writeImportedCampaign(const ImportCloudResult& result, const std::string& source_name,
                                const ImportCloudConfig& config,
                                const std::filesystem::path& directory, Progress& progress) {
-  StagedDirectory staged(directory, "campaign.json");
+  StagedDirectory staged(directory, "campaign.json", "a ShaftWatch campaign");
   std::filesystem::create_directories(staged.path() / "frames");
   Campaign c;
   c.name = "imported from " + source_name;

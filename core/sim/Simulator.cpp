@@ -21,18 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string refusal(const fs::path& out) {
-  return displayName(out) +
-         " exists and is not a ShaftWatch simulation output; choose another --out";
-}
-
-// An existing output may be replaced when it is an earlier simulation or an empty directory.
-bool replaceable(const fs::path& dir) {
-  if (!fs::exists(dir)) return true;
-  if (!fs::is_directory(dir)) return false;
-  return fs::is_empty(dir) || fs::is_regular_file(dir / "truth.json");
-}
-
 std::string frameFile(std::size_t i, SensorKind sensor) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "frames/%06zu.%s", i,
@@ -106,11 +94,6 @@ CampaignSummary summarize(const CampaignRun& run) {
 
 SimulationSummary simulate(const SimConfig& config, const fs::path& out_dir, Progress& progress,
                            const std::string& config_name) {
-  fs::path out = out_dir.lexically_normal();
-  if (out.has_filename() == false) out = out.parent_path();
-  if (out.empty()) throw UsageError("--out needs a directory name");
-  if (!replaceable(out)) throw UsageError(refusal(out));
-
   // Per-frame buffers grow with these products; keep a frame within a few hundred megabytes.
   constexpr long long kMaxRaysPerFrame = 1LL << 22;
   if (static_cast<long long>(config.points_azimuth_count) * config.points_elevation_count >
@@ -128,13 +111,9 @@ SimulationSummary simulate(const SimConfig& config, const fs::path& out_dir, Pro
     throw InputError(config_name, InputLocation::atKey("start_depth_m"),
                      "is deeper than shaft_length_m: no frames to simulate");
 
-  const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
-  fs::create_directories(parent);
-  const std::string pid = std::to_string(::getpid());
-  const fs::path tmp = parent / ("." + out.filename().string() + ".tmp-" + pid);
-  std::error_code ec;
-  fs::remove_all(tmp, ec);
-  try {
+  StagedDirectory staged(out_dir, "truth.json", "a ShaftWatch simulation output");
+  const fs::path& tmp = staged.path();
+  {
     std::vector<CampaignRun> runs = {
         {CampaignRole::Reference, &model.reference, &reference, tmp / "reference", {}},
         {CampaignRole::Current, &model.current, &current, tmp / "current", {}}};
@@ -162,17 +141,7 @@ SimulationSummary simulate(const SimConfig& config, const fs::path& out_dir, Pro
     writeTextAtomically(tmp / "truth.json",
                         truthToJson(config, model, reference, current).dump(1) + "\n");
 
-    // Install: the old output (if any) is moved aside only now that the new one is complete.
-    if (fs::exists(out)) {
-      if (!replaceable(out)) throw UsageError(refusal(out));
-      const fs::path old = parent / ("." + out.filename().string() + ".old-" + pid);
-      fs::remove_all(old, ec);
-      fs::rename(out, old);
-      fs::rename(tmp, out);
-      fs::remove_all(old, ec);
-    } else {
-      fs::rename(tmp, out);
-    }
+    staged.commit();
 
     SimulationSummary s;
     s.reference = summarize(runs[0]);
@@ -183,9 +152,6 @@ SimulationSummary simulate(const SimConfig& config, const fs::path& out_dir, Pro
       s.gains += c.gain ? 1 : 0;
     s.bunton_levels = model.bunton_depths_m.size();
     return s;
-  } catch (...) {
-    fs::remove_all(tmp, ec);
-    throw;
   }
 }
 

@@ -69,17 +69,13 @@ void writeTextAtomically(const fs::path& path, const std::string& text) {
   });
 }
 
-StagedDirectory::StagedDirectory(fs::path final_path, std::string marker)
-    : final_(std::move(final_path)) {
-  if (final_.filename().empty()) final_ = final_.parent_path();  // "out/" -> "out"
-  if (fs::exists(final_)) {
-    if (!fs::is_directory(final_))
-      throw UsageError(displayName(final_) + " exists and is not a directory");
-    if (!fs::is_empty(final_) && !fs::exists(final_ / marker))
-      throw UsageError(displayName(final_) +
-                       " exists and is not an earlier output of this command (no " + marker +
-                       "); choose another --out or remove it");
-  }
+StagedDirectory::StagedDirectory(fs::path final_path, std::string marker, std::string what)
+    : final_(std::move(final_path).lexically_normal()),
+      marker_(std::move(marker)),
+      what_(std::move(what)) {
+  if (!final_.has_filename()) final_ = final_.parent_path();  // "out/" -> "out"
+  if (final_.empty() || final_ == ".") throw UsageError("--out needs a directory name");
+  checkReplaceable();
   const fs::path parent = final_.has_parent_path() ? final_.parent_path() : fs::path(".");
   fs::create_directories(parent);
   // Built by appending: GCC 12 at -O3 reports a false -Wrestrict for "." + std::string&&.
@@ -99,14 +95,21 @@ StagedDirectory::~StagedDirectory() {
   fs::remove_all(staging_, ec);
 }
 
+void StagedDirectory::checkReplaceable() const {
+  if (!fs::exists(final_)) return;
+  if (fs::is_directory(final_) && (fs::is_empty(final_) || fs::exists(final_ / marker_))) return;
+  throw UsageError(displayName(final_) + " exists and is not " + what_ + "; choose another --out");
+}
+
 void StagedDirectory::commit() {
+  checkReplaceable();  // something may have appeared there while we worked
   if (fs::exists(final_)) {
-    // Move the old output aside first so that the final name is never missing for long and
-    // never holds a mixture.
+    // Move the old output aside first so that the final name never holds a mixture.
     const fs::path old = staging_.string() + ".old";
+    std::error_code ec;
+    fs::remove_all(old, ec);
     fs::rename(final_, old);
     fs::rename(staging_, final_);
-    std::error_code ec;
     fs::remove_all(old, ec);
   } else {
     fs::rename(staging_, final_);

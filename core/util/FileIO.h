@@ -47,10 +47,11 @@ void writeTextAtomically(const std::filesystem::path& path, const std::string& t
 // Until then the final name shows either nothing or the previous complete output, never a
 // half-written one. An existing directory at the final name is replaced only when it is empty or
 // holds `marker` (a file that proves it is an earlier output of the same command, e.g.
-// "campaign.json"); anything else is refused, so no user data is lost.
+// "campaign.json"); anything else is refused with UsageError "DIR exists and is not `what`;
+// choose another --out", so no user data is lost. The check is made again at commit().
 class StagedDirectory {
  public:
-  StagedDirectory(std::filesystem::path final_path, std::string marker);
+  StagedDirectory(std::filesystem::path final_path, std::string marker, std::string what);
   ~StagedDirectory();  // removes the staging directory unless committed
   StagedDirectory(const StagedDirectory&) = delete;
   StagedDirectory& operator=(const StagedDirectory&) = delete;
@@ -62,7 +63,11 @@ class StagedDirectory {
  private:
   std::filesystem::path final_;
   std::filesystem::path staging_;
+  std::string marker_;
+  std::string what_;
   bool committed_ = false;
+
+  void checkReplaceable() const;
 };
 
 }  // namespace sw
