@@ -54,7 +54,6 @@ std::uint16_t minHeaderSize(int minor) {
   return minor <= 2 ? 227 : minor == 3 ? 235 : 375;
 }
 
-
 std::string formatNumber(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);

@@ -20,6 +20,7 @@
 #include "core/io/ByteCursor.h"
 #include "core/io/Lzf.h"
 #include "core/io/PointCloudIO.h"
+#include "core/io/TextNumber.h"
 #include "core/util/Error.h"
 #include "core/util/Log.h"
 
@@ -84,13 +85,6 @@ bool splitTokens(std::string_view s, std::vector<std::string_view>& out, std::si
   return true;
 }
 
-template <typename T>
-bool parseNumber(std::string_view s, T& v) {
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  return ec == std::errc() && end == s.data() + s.size();
-}
-
 std::optional<Scalar> scalarOf(char type, std::size_t size) {
   switch (type) {
     case 'F':
@@ -113,7 +107,6 @@ std::optional<Scalar> scalarOf(char type, std::size_t size) {
       return std::nullopt;
   }
 }
-
 
 // PCL writes binary data in the writer's byte order; every PCD seen in practice is little-endian.
 double loadScalar(const std::byte* p, Scalar s) {

@@ -16,6 +16,7 @@
 
 #include "core/io/ByteCursor.h"
 #include "core/io/PointCloudIO.h"
+#include "core/io/TextNumber.h"
 #include "core/util/Error.h"
 
 namespace sw {
@@ -119,7 +120,6 @@ struct Header {
   std::uint64_t data_line = 1;            // its line number, for ascii messages
 };
 
-
 bool isSpace(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
 }
@@ -144,14 +144,6 @@ class Tokens {
  private:
   std::string_view rest_;
 };
-
-std::optional<double> parseDouble(std::string_view s) {
-  if (s.size() > 1 && s[0] == '+') s.remove_prefix(1);
-  double v = 0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
-  return v;
-}
 
 std::optional<std::uint64_t> parseUnsigned(std::string_view s) {
   std::uint64_t v = 0;
@@ -250,7 +242,8 @@ class HeaderParser {
       if (!tok.next(el_name) || !tok.next(count))
         fail(line_no, "element line needs a name and a count");
       const auto n = parseUnsigned(count);
-      if (!n) fail(line_no, "element count " + quotedToken(count) + " is not a non-negative integer");
+      if (!n)
+        fail(line_no, "element count " + quotedToken(count) + " is not a non-negative integer");
       if (el_name == "vertex" && std::any_of(h.elements.begin(), h.elements.end(),
                                              [](const Element& e) { return e.name == "vertex"; }))
         fail(line_no, "second vertex element");
@@ -440,7 +433,8 @@ double readScalar(ByteCursor& c, PlyType t, std::endian order) {
 bool skipList(ByteCursor& c, const Property& p, std::endian order) {
   if (c.remaining() < sizeOf(p.count_type)) return false;
   const double n = readScalar(c, p.count_type, order);
-  if (n < 0) c.fail(c.offset() - sizeOf(p.count_type), "negative list length in " + quotedToken(p.name));
+  if (n < 0)
+    c.fail(c.offset() - sizeOf(p.count_type), "negative list length in " + quotedToken(p.name));
   // Compared as double first: a uint64 count near 2^64 does not convert back to an integer.
   if (n > static_cast<double>(c.remaining() / sizeOf(p.type))) return false;
   c.skip(static_cast<std::size_t>(n) * sizeOf(p.type), "list items");

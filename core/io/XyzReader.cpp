@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/io/PointCloudIO.h"
+#include "core/io/TextNumber.h"
 #include "core/util/Error.h"
 
 namespace sw {
@@ -44,15 +45,6 @@ std::string_view trim(std::string_view s) {
   while (!s.empty() && isBlank(s.back()))
     s.remove_suffix(1);
   return s;
-}
-
-
-std::optional<double> parseNumber(std::string_view s) {
-  if (s.size() > 1 && s[0] == '+') s.remove_prefix(1);
-  double v = 0;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (ec != std::errc() || ptr != s.data() + s.size()) return std::nullopt;
-  return v;
 }
 
 bool isByte(double v) {
@@ -217,7 +209,7 @@ class XyzParser {
   bool headerOrCount() {
     std::size_t numeric = 0;
     for (std::size_t k = 0; k < fields_.n; ++k)
-      numeric += parseNumber(fields_.f[k]).has_value();
+      numeric += parseDouble(fields_.f[k]).has_value();
     if (numeric == 0) {
       cols_ = columnsFromHeader(fields_, line_no_, name_);
       return true;
@@ -250,10 +242,10 @@ class XyzParser {
     }
     for (std::size_t k = 0; k < fields_.n; ++k) {
       // Every column must be a number, used or not: a stray word means a broken file.
-      const auto v = parseNumber(fields_.f[k]);
+      const auto v = parseDouble(fields_.f[k]);
       if (!v) {
-        std::string problem =
-            "non-numeric field " + quotedToken(fields_.f[k]) + " in column " + std::to_string(k + 1);
+        std::string problem = "non-numeric field " + quotedToken(fields_.f[k]) + " in column " +
+                              std::to_string(k + 1);
         if (sep_ == ';' && fields_.f[k].find(',') != std::string_view::npos)
           problem += " (decimal commas are not supported)";
         fail(problem);
