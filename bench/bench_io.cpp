@@ -4,6 +4,11 @@
 #include <filesystem>
 #include <random>
 
+#ifdef SHAFTWATCH_HAVE_PCL_IO
+#include <pcl/io/ply_io.h>
+#include <pcl/point_types.h>
+#endif
+
 #include "core/io/PointCloudIO.h"
 #include "core/util/FileIO.h"
 
@@ -43,8 +48,31 @@ void BM_ReadPlyAscii(benchmark::State& state) {
   readPly(state, sw::PlyEncoding::Ascii, "shaftwatch-bench-1m-ascii.ply");
 }
 
+#ifdef SHAFTWATCH_HAVE_PCL_IO
+// The peer: PCL 1.13's PLY reader on the same file, into PointXYZI (the same fields).
+void readPlyPcl(benchmark::State& state, sw::PlyEncoding encoding, const char* name) {
+  const auto path = makeCloud(encoding, static_cast<std::size_t>(state.range(0)), name);
+  for (auto _ : state) {
+    pcl::PointCloud<pcl::PointXYZI> cloud;
+    if (pcl::io::loadPLYFile(path.string(), cloud) != 0) state.SkipWithError("PCL failed");
+    benchmark::DoNotOptimize(cloud.points.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+void BM_ReadPlyBinaryPcl(benchmark::State& state) {
+  readPlyPcl(state, sw::PlyEncoding::BinaryLittleEndian, "shaftwatch-bench-1m.ply");
+}
+void BM_ReadPlyAsciiPcl(benchmark::State& state) {
+  readPlyPcl(state, sw::PlyEncoding::Ascii, "shaftwatch-bench-1m-ascii.ply");
+}
+#endif
+
 }  // namespace
 
 BENCHMARK(BM_ReadPlyBinary)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReadPlyAscii)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+#ifdef SHAFTWATCH_HAVE_PCL_IO
+BENCHMARK(BM_ReadPlyBinaryPcl)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadPlyAsciiPcl)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+#endif
 BENCHMARK_MAIN();
