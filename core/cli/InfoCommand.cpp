@@ -2,6 +2,7 @@
 // It is what an inspector runs first on data from the field, so it reads everything and lists
 // every problem it finds. Exit 0 when the input is usable, 2 when it is not.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -119,12 +120,8 @@ int describeTiff3D(const fs::path& path) {
 }
 
 bool hasExtension(const fs::path& p, std::initializer_list<const char*> exts) {
-  std::string e = p.extension().string();
-  for (char& ch : e)
-    ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  for (const char* x : exts)
-    if (e == x) return true;
-  return false;
+  const std::string e = lowercaseExtension(p);
+  return std::any_of(exts.begin(), exts.end(), [&](const char* x) { return e == x; });
 }
 
 }  // namespace

@@ -9,9 +9,7 @@
 namespace sw {
 
 CloudFormat cloudFormatFromPath(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  for (char& c : ext)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+  const std::string ext = lowercaseExtension(path);
   if (ext == ".ply") return CloudFormat::Ply;
   if (ext == ".pcd") return CloudFormat::Pcd;
   if (ext == ".xyz" || ext == ".txt" || ext == ".csv" || ext == ".pts") return CloudFormat::Xyz;

@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "core/util/Error.h"
-#include "core/util/JsonReader.h"
 #include "core/util/FileIO.h"
+#include "core/util/JsonReader.h"
 
 namespace sw::sim {
 using nlohmann::json;
@@ -45,12 +45,10 @@ namespace {
 
 constexpr double kBig = std::numeric_limits<double>::max();
 
-class Reader {
+// The shared JsonReader, plus the range checks that configuration values need.
+class Reader : public JsonReader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    throw InputError(file_, InputLocation::atKey(key), problem);
-  }
+  using JsonReader::JsonReader;
   double number(const json& v, const std::string& key, double lo, double hi) const {
     if (!v.is_number()) fail(key, "must be a number, not " + std::string(v.type_name()));
     const double x = v.get<double>();
@@ -71,10 +69,7 @@ class Reader {
     if (!v.is_boolean()) fail(key, "must be true or false, not " + std::string(v.type_name()));
     return v.get<bool>();
   }
-  std::string text(const json& v, const std::string& key) const {
-    if (!v.is_string()) fail(key, "must be a string, not " + std::string(v.type_name()));
-    return v.get<std::string>();
-  }
+  std::string text(const json& v, const std::string& key) const { return string(v, key); }
   template <int N>
   Eigen::Matrix<double, N, 1> vector(const json& v, const std::string& key, double lo,
                                      double hi) const {
@@ -93,7 +88,6 @@ class Reader {
     if (std::abs(x) < 1e15 && x == std::floor(x)) return std::to_string(static_cast<long long>(x));
     return json(x).dump();
   }
-  std::string file_;
 };
 
 struct Field {

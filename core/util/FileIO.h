@@ -35,6 +35,9 @@ class MappedFile {
   std::size_t size_ = 0;
 };
 
+// The extension of `path` in lower case, with its dot (".ply"); "" when there is none.
+std::string lowercaseExtension(const std::filesystem::path& path);
+
 // Writes through `write` into a temporary beside `path`, then renames it into place. If `write`
 // throws, the temporary is removed and the exception propagates; the old file is untouched.
 void writeFileAtomically(const std::filesystem::path& path,
