@@ -25,8 +25,8 @@ json withoutKeys(const json& obj, std::initializer_list<const char*> keys) {
 
 }  // namespace
 
-const char* toString(SensorModel m) {
-  return m == SensorModel::Points ? "points" : "tiff3d";
+const char* toString(SensorType m) {
+  return m == SensorType::Points ? "points" : "tiff3d";
 }
 
 Eigen::Vector3d inspectionOrigin(const Campaign& reference) {
@@ -72,9 +72,9 @@ Campaign parseCampaign(std::string_view json_text, const std::string& name,
   if (!sensor.is_object()) r.fail("sensor", "must be an object");
   const std::string model = r.string(r.member(sensor, "model", "sensor.model"), "sensor.model");
   if (model == "points") {
-    c.sensor = SensorModel::Points;
+    c.sensor = SensorType::Points;
   } else if (model == "tiff3d") {
-    c.sensor = SensorModel::Tiff3D;
+    c.sensor = SensorType::Tiff3D;
   } else {
     r.fail("sensor.model", "\"" + model + "\" is not a sensor model (\"points\" or \"tiff3d\")");
   }

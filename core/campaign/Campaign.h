@@ -12,9 +12,9 @@
 
 namespace sw {
 
-enum class SensorModel { Points, Tiff3D };
+enum class SensorType { Points, Tiff3D };
 
-const char* toString(SensorModel m);
+const char* toString(SensorType m);
 
 struct Frame {
   std::string file;  // relative to the campaign directory (or absolute)
@@ -29,7 +29,7 @@ struct Campaign {
   std::string date;
   std::string mine;
   std::string shaft;
-  SensorModel sensor = SensorModel::Points;
+  SensorType sensor = SensorType::Points;
   std::vector<Frame> frames;
   // Unknown top-level keys and the unknown keys of "site" and "sensor", kept on save.
   nlohmann::json extra = nlohmann::json::object();

@@ -51,7 +51,7 @@ bool CampaignSummary::usable() const {
 
 PointCloud readFramePoints(const Campaign& campaign, std::size_t frame_index) {
   const std::filesystem::path path = campaign.framePath(frame_index);
-  if (campaign.sensor == SensorModel::Tiff3D) return pointsInRigFrame(readTiff3D(path));
+  if (campaign.sensor == SensorType::Tiff3D) return pointsInRigFrame(readTiff3D(path));
   return readPointCloud(path);
 }
 

@@ -248,7 +248,7 @@ Campaign writeImportedCampaign(const ImportCloudResult& result, const std::strin
   std::filesystem::create_directories(staged.path() / "frames");
   Campaign c;
   c.name = "imported from " + source_name;
-  c.sensor = SensorModel::Points;
+  c.sensor = SensorType::Points;
   c.sensor_extra["import"] = {{"source", source_name},
                               {"slice_height_m", config.slice_height_m},
                               {"interpolated_slices", result.interpolated_slices}};

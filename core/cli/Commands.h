@@ -12,5 +12,8 @@ namespace sw::cli {
 int runInfo(const std::vector<std::string>& args, Progress& progress);
 int runSimulate(const std::vector<std::string>& args, Progress& progress);
 int runImportCloud(const std::vector<std::string>& args, Progress& progress);
+int runFuse(const std::vector<std::string>& args, Progress& progress);
+int runMesh(const std::vector<std::string>& args, Progress& progress);
+int runSlice(const std::vector<std::string>& args, Progress& progress);
 
 }  // namespace sw::cli

@@ -1,10 +1,13 @@
-// shaftwatch info PATH: describes and validates a campaign, a point cloud or a Tiff3D file.
+// shaftwatch info PATH: describes and validates a campaign, a point cloud, a Tiff3D file or a
+// volume file.
 // It is what an inspector runs first on data from the field, so it reads everything and lists
 // every problem it finds. Exit 0 when the input is usable, 2 when it is not.
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include "core/campaign/CampaignCheck.h"
@@ -12,6 +15,7 @@
 #include "core/cli/Commands.h"
 #include "core/io/PointCloudIO.h"
 #include "core/io/Tiff3D.h"
+#include "core/tsd/VolumeFile.h"
 #include "core/util/Error.h"
 #include "core/util/FileIO.h"
 
@@ -119,6 +123,60 @@ int describeTiff3D(const fs::path& path) {
   return 0;
 }
 
+int describeVolume(const fs::path& path, Progress& progress) {
+  const LoadedVolume loaded = loadVolume(path, progress);
+  const TsdVolume& v = loaded.volume;
+  const VolumeConfig& c = v.config();
+  std::printf("volume %s\n", displayName(path).c_str());
+  std::printf("  %-18s %g m\n", "voxel size", c.voxel_size_m);
+  std::printf("  %-18s %g m (%.1f voxels)\n", "truncation", c.truncation_m,
+              c.truncation_m / c.voxel_size_m);
+  std::printf("  %-18s %g m in front of the surface\n", "free-space band", c.free_space_m);
+  std::printf("  %-18s %d\n", "max weight", c.max_weight);
+  std::printf("  %-18s %s\n", "colour", c.color ? "yes" : "no");
+  std::printf("  %-18s %.3f %.3f %.3f m (world)\n", "origin", v.origin().x(), v.origin().y(),
+              v.origin().z());
+  std::printf("  %-18s %zu of %d^3 voxels\n", "blocks", v.blockCount(), kBlockSide);
+
+  // Extent of the observed voxel centres, world frame: origin + voxel_size * (i, j, k). Kept as
+  // voxel indices while scanning, so the loop over every voxel stays integer-only.
+  Eigen::Vector3i lo = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());
+  Eigen::Vector3i hi = Eigen::Vector3i::Constant(std::numeric_limits<int>::min());
+  std::size_t observed_count = 0;
+  for (std::uint32_t s = 0; s < v.blockCount(); ++s) {
+    const VoxelBlock& block = v.block(s);
+    for (int i = 0; i < kBlockVoxels; ++i) {
+      if (!block[static_cast<std::size_t>(i)].observed()) continue;
+      const VoxelIndex x = voxelInBlock(v.blockIndex(s), i);
+      lo = lo.cwiseMin(Eigen::Vector3i(x.x, x.y, x.z));
+      hi = hi.cwiseMax(Eigen::Vector3i(x.x, x.y, x.z));
+      ++observed_count;
+    }
+  }
+  Bounds3d observed;
+  if (observed_count > 0) {
+    observed.extend(v.origin() + c.voxel_size_m * lo.cast<double>());
+    observed.extend(v.origin() + c.voxel_size_m * hi.cast<double>());
+  }
+  const double all = static_cast<double>(v.blockCount()) * kBlockVoxels;
+  std::printf("  %-18s %zu (%.1f %% of the blocks' voxels)\n", "observed voxels", observed_count,
+              all > 0 ? 100.0 * static_cast<double>(observed_count) / all : 0.0);
+  std::printf("  %-18s %.1f MB\n", "memory", static_cast<double>(v.memoryBytes()) / 1e6);
+  std::printf("  %-18s %ju bytes\n", "file size", static_cast<std::uintmax_t>(fs::file_size(path)));
+  printBounds("extent (world)", observed);
+  printDepthRange("depth", observed);
+  if (!loaded.info.source.empty())
+    std::printf("  %-18s %s\n", "source", loaded.info.source.c_str());
+  if (!loaded.info.created_by.empty())
+    std::printf("  %-18s %s\n", "created by", loaded.info.created_by.c_str());
+  if (observed_count == 0) {
+    std::printf("  problem: the volume holds no observed voxel\n  NOT usable\n");
+    return 2;
+  }
+  std::printf("  usable\n");
+  return 0;
+}
+
 bool hasExtension(const fs::path& p, std::initializer_list<const char*> exts) {
   const std::string e = lowercaseExtension(p);
   return std::any_of(exts.begin(), exts.end(), [&](const char* x) { return e == x; });
@@ -144,6 +202,8 @@ int runInfo(const std::vector<std::string>& args, Progress& progress) {
     throw InputError(displayName(path),
                      "not a campaign directory (no campaign.json) nor a simulation output");
   }
+  if (hasExtension(path, {kVolumeFileExtension}) || looksLikeVolumeFile(path))
+    return describeVolume(path, progress);
   if (hasExtension(path, {".json"})) return describeCampaign(path, progress);
   if (hasExtension(path, {".tif", ".tiff", ".tiff3d"})) return describeTiff3D(path);
   cloudFormatFromPath(path);  // throws a clear error for unknown or unsupported extensions

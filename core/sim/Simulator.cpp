@@ -68,7 +68,7 @@ Campaign describeCampaign(const SimConfig& c, const CampaignRun& run) {
   campaign.date = p.date;
   campaign.mine = "Simulated mine";
   campaign.shaft = c.preset + " (seed " + std::to_string(c.seed) + ")";
-  campaign.sensor = c.sensor == SensorKind::Tiff3D ? SensorModel::Tiff3D : SensorModel::Points;
+  campaign.sensor = c.sensor == SensorKind::Tiff3D ? SensorType::Tiff3D : SensorType::Points;
   campaign.sensor_extra["simulated"] = true;
   if (c.sensor == SensorKind::Profiler) campaign.sensor_extra["profile"] = true;
   for (std::size_t i = 0; i < run.trajectory->size(); ++i) {

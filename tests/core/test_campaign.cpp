@@ -19,7 +19,7 @@ TEST(Campaign, ParsesTheDesignExample) {
   const Campaign c = parseCampaign(kMinimal, "campaign.json", "/data/c");
   EXPECT_EQ(c.name, "Shaft 2, May survey");
   EXPECT_EQ(c.mine, "Example mine");
-  EXPECT_EQ(c.sensor, SensorModel::Points);
+  EXPECT_EQ(c.sensor, SensorType::Points);
   ASSERT_EQ(c.frames.size(), 1u);
   EXPECT_DOUBLE_EQ(c.frames[0].T_world_sensor.translation().z(), -5.0);
   EXPECT_DOUBLE_EQ(*c.frames[0].time, 0.5);

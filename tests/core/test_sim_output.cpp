@@ -242,7 +242,7 @@ TEST(SimOutput, Tiff3DFramesSeeTheWall) {
   c.camera_height = 24;
   simulate(c, tmp / "sim");
   const Campaign campaign = loadCampaign(tmp / "sim" / "reference");
-  EXPECT_EQ(campaign.sensor, SensorModel::Tiff3D);
+  EXPECT_EQ(campaign.sensor, SensorType::Tiff3D);
   ASSERT_EQ(campaign.frames.size(), 3u);
   EXPECT_EQ(campaign.frames[0].file, "frames/000000.tif");
   const Truth truth = loadTruth(tmp / "sim" / "truth.json");
@@ -288,7 +288,7 @@ TEST(SimOutput, ProfilerFramesAreFlatProfiles) {
   c.profiler_beams = 720;
   simulate(c, tmp / "sim");
   const Campaign campaign = loadCampaign(tmp / "sim" / "current");
-  EXPECT_EQ(campaign.sensor, SensorModel::Points);
+  EXPECT_EQ(campaign.sensor, SensorType::Points);
   EXPECT_EQ(campaign.sensor_extra.value("profile", false), true);
   ASSERT_EQ(campaign.frames.size(), 11u);  // 1.0 to 1.3 m every 3 cm
   for (std::size_t i = 0; i < campaign.frames.size(); ++i) {

@@ -1,0 +1,131 @@
+// Pinhole depth images and the 8-camera Tiff3D rig.
+#include <cmath>
+#include <stdexcept>
+
+#include "core/tsd/ProjectiveIntegration.h"
+#include "core/tsd/SensorModel.h"
+
+namespace sw {
+namespace {
+
+struct PinholeProjector {
+  const float* depth;
+  const std::uint8_t* rgb;  // may be null
+  int width, height;
+  float fx, fy, cx, cy;
+
+  bool measure(const Eigen::Vector3f& p_camera, float* sd, int* pixel) const {
+    const float z = p_camera.z();
+    if (!(z > 1e-4f)) return false;
+    const float inv_z = 1.0f / z;
+    const float u = fx * p_camera.x() * inv_z + cx;
+    const float v = fy * p_camera.y() * inv_z + cy;
+    // Integer coordinates are pixel centres (docs/tiff3d.md): round to the nearest pixel.
+    if (!(u > -0.5f && v > -0.5f && u < static_cast<float>(width) - 0.5f &&
+          v < static_cast<float>(height) - 0.5f))
+      return false;
+    const int col = static_cast<int>(u + 0.5f), row = static_cast<int>(v + 0.5f);
+    const int index = row * width + col;
+    const float d = depth[index];
+    if (!(d > 0)) return false;  // 0 or NaN: no measurement
+    // Depth is z-depth; the signed distance is taken along the ray (METHOD.md).
+    *sd = (d - z) * p_camera.norm() * inv_z;
+    *pixel = index;
+    return true;
+  }
+  const std::uint8_t* color(int pixel) const {
+    return rgb == nullptr ? nullptr : rgb + 3 * static_cast<std::ptrdiff_t>(pixel);
+  }
+};
+
+}  // namespace
+
+PinholeModel::PinholeModel(const PinholeIntrinsics& intrinsics, std::vector<float> depth_m,
+                           const Pose& T_sensor_camera, std::vector<std::uint8_t> rgb)
+    : k_(intrinsics),
+      depth_(std::move(depth_m)),
+      T_sensor_camera_(T_sensor_camera),
+      rgb_(std::move(rgb)) {
+  const auto pixels = static_cast<std::size_t>(k_.width) * static_cast<std::size_t>(k_.height);
+  if (k_.width <= 0 || k_.height <= 0 || depth_.size() != pixels || !(k_.fx > 0) || !(k_.fy > 0))
+    throw std::invalid_argument("pinhole model: image size, depth size or focal length invalid");
+  if (!rgb_.empty() && rgb_.size() != 3 * pixels)
+    throw std::invalid_argument("pinhole model: colour image size differs from the depth image");
+}
+
+PointCloud PinholeModel::points(int stride) const {
+  Tiff3DCamera camera;
+  camera.intrinsics = k_;
+  camera.depth_m = depth_;
+  PointCloud cloud = pointsInCameraFrame(camera, stride);
+  for (auto& p : cloud.points)
+    p = (T_sensor_camera_ * p.cast<double>()).cast<float>();
+  return cloud;
+}
+
+void PinholeModel::integrate(TsdVolume& volume, const Pose& T_world_sensor) const {
+  Tiff3DCamera camera;
+  camera.intrinsics = k_;
+  camera.depth_m = depth_;
+  const PointCloud samples_camera = pointsInCameraFrame(camera, 1);
+  const PinholeProjector projector{depth_.data(),
+                                   rgb_.empty() ? nullptr : rgb_.data(),
+                                   k_.width,
+                                   k_.height,
+                                   static_cast<float>(k_.fx),
+                                   static_cast<float>(k_.fy),
+                                   static_cast<float>(k_.cx),
+                                   static_cast<float>(k_.cy)};
+  detail::integrateProjective(volume, T_world_sensor * T_sensor_camera_, projector,
+                              samples_camera.points, false);
+}
+
+RaySet PinholeModel::rays(int stride) const {
+  stride = std::max(stride, 1);
+  RaySet rays;
+  const Eigen::Matrix3f R = T_sensor_camera_.linear().cast<float>();
+  const Eigen::Vector3f origin = T_sensor_camera_.translation().cast<float>();
+  float max_depth = 0;
+  for (float d : depth_)
+    if (d > max_depth) max_depth = d;
+  for (int v = 0; v < k_.height; v += stride) {
+    for (int u = 0; u < k_.width; u += stride) {
+      const Eigen::Vector3f dir_camera(static_cast<float>((u - k_.cx) / k_.fx),
+                                       static_cast<float>((v - k_.cy) / k_.fy), 1.0f);
+      rays.origins_sensor.push_back(origin);
+      rays.directions_sensor.push_back(R * dir_camera.normalized());
+    }
+  }
+  // The corner rays are the longest per unit of z-depth.
+  const double corner = std::hypot(std::max(k_.cx, k_.width - k_.cx) / k_.fx,
+                                   std::max(k_.cy, k_.height - k_.cy) / k_.fy);
+  rays.max_range_m = static_cast<float>(
+      static_cast<double>(max_depth) * std::sqrt(1 + corner * corner) * 1.25 + 0.5);
+  return rays;
+}
+
+RigModel::RigModel(const Tiff3DFrame& frame) {
+  cameras_.reserve(frame.cameras.size());
+  for (const Tiff3DCamera& c : frame.cameras)
+    cameras_.emplace_back(c.intrinsics, c.depth_m, c.T_rig_camera, c.rgb);
+}
+
+void RigModel::integrate(TsdVolume& volume, const Pose& T_world_rig) const {
+  for (const PinholeModel& camera : cameras_)
+    camera.integrate(volume, T_world_rig);
+}
+
+RaySet RigModel::rays(int stride) const {
+  RaySet all;
+  for (const PinholeModel& camera : cameras_) {
+    RaySet r = camera.rays(stride);
+    all.origins_sensor.insert(all.origins_sensor.end(), r.origins_sensor.begin(),
+                              r.origins_sensor.end());
+    all.directions_sensor.insert(all.directions_sensor.end(), r.directions_sensor.begin(),
+                                 r.directions_sensor.end());
+    all.max_range_m = std::max(all.max_range_m, r.max_range_m);
+  }
+  return all;
+}
+
+}  // namespace sw

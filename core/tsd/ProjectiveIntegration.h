@@ -1,0 +1,183 @@
+#pragma once
+// The one integration loop behind every sensor model (internal to core/tsd).
+//
+// 1. Allocation: each measured sample spans a band along its ray, from free_space_m in front of
+//    the measurement to truncation_m behind it. The blocks the band crosses are collected (a 3D
+//    DDA over the block grid), sorted and allocated, so the allocation order and with it the
+//    volume do not depend on the number of threads.
+// 2. Update, block by block in parallel: every voxel centre of those blocks is projected into the
+//    sensor once. Where a measurement exists and the voxel lies at most one truncation behind
+//    it, the voxel takes part in a running average of tsd = min(sd / truncation, 1), with weight
+//    +1 up to max_weight. So free space in front of the surface is carved towards +1 while
+//    unobserved voxels keep weight 0. Updating block by block keeps the writes local in memory.
+//
+// A Projector provides
+//   bool measure(const Eigen::Vector3f& p_sensor, float* sd_m, int* pixel) const;
+//     the signed distance (metres, positive in front of the measured surface) of a point in the
+//     sensor frame along the sensor's own metric, and the pixel that measured it;
+//   const std::uint8_t* color(int pixel) const;  // RGB of that pixel, nullptr without colour.
+
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/geometry/Pose.h"
+#include "core/tsd/TsdVolume.h"
+
+namespace sw::detail {
+
+// Calls `emit(key)` for every block that the segment a..b (volume frame, metres) passes through.
+// A point belongs to the block of its nearest voxel centre.
+template <class Emit>
+void forEachBlockOnSegment(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float voxel_size,
+                           Emit&& emit) {
+  const float scale = 1.0f / (voxel_size * kBlockSide);
+  const float shift = 0.5f / kBlockSide;
+  const Eigen::Vector3f ua = a * scale + Eigen::Vector3f::Constant(shift);
+  const Eigen::Vector3f ub = b * scale + Eigen::Vector3f::Constant(shift);
+  Eigen::Vector3i cell = ua.array().floor().cast<int>();
+  const Eigen::Vector3i last = ub.array().floor().cast<int>();
+  const Eigen::Vector3f d = ub - ua;
+  Eigen::Vector3i step;
+  Eigen::Vector3f t_max, t_delta;
+  for (int i = 0; i < 3; ++i) {
+    step[i] = d[i] > 0 ? 1 : (d[i] < 0 ? -1 : 0);
+    if (step[i] == 0) {
+      t_max[i] = t_delta[i] = INFINITY;
+    } else {
+      const float next = static_cast<float>(cell[i] + (step[i] > 0 ? 1 : 0));
+      t_max[i] = (next - ua[i]) / d[i];
+      t_delta[i] = static_cast<float>(step[i]) / d[i];
+    }
+  }
+  const int n = (last - cell).cwiseAbs().sum();
+  emit(BlockIndex{cell.x(), cell.y(), cell.z()});
+  for (int k = 0; k < n; ++k) {
+    int axis = 0;
+    if (t_max[1] < t_max[axis]) axis = 1;
+    if (t_max[2] < t_max[axis]) axis = 2;
+    cell[axis] += step[axis];
+    t_max[axis] += t_delta[axis];
+    emit(BlockIndex{cell.x(), cell.y(), cell.z()});
+  }
+}
+
+// The blocks that the bands of the samples cross, allocated in sorted order; their slots.
+inline std::vector<std::uint32_t> allocateBands(TsdVolume& volume, const Pose& T_volume_sensor,
+                                                std::span<const Eigen::Vector3f> samples_sensor,
+                                                bool horizontal_rays) {
+  const Eigen::Matrix3f R = T_volume_sensor.linear().cast<float>();
+  const Eigen::Vector3f t = T_volume_sensor.translation().cast<float>();
+  const float front = static_cast<float>(volume.config().free_space_m);
+  const float behind = volume.truncation();
+  const float voxel = volume.voxelSize();
+
+  tbb::enumerable_thread_specific<std::vector<std::uint64_t>> local_keys;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples_sensor.size(), 4096),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      std::vector<std::uint64_t>& keys = local_keys.local();
+                      std::array<std::uint64_t, 4> recent{~0ull, ~0ull, ~0ull, ~0ull};
+                      std::size_t next = 0;
+                      auto emit = [&](const BlockIndex& b) {
+                        if (!inPackableRange(b)) return;
+                        const std::uint64_t key = packBlockIndex(b);
+                        for (std::uint64_t r : recent)
+                          if (r == key) return;
+                        recent[next++ & 3] = key;
+                        keys.push_back(key);
+                      };
+                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                        const Eigen::Vector3f& p = samples_sensor[i];
+                        const Eigen::Vector3f o = horizontal_rays ? Eigen::Vector3f(0, 0, p.z())
+                                                                  : Eigen::Vector3f::Zero();
+                        const Eigen::Vector3f ray = p - o;
+                        const float range_m = ray.norm();
+                        if (!(range_m > 0) || !std::isfinite(range_m)) continue;
+                        const Eigen::Vector3f dir = ray / range_m;
+                        const Eigen::Vector3f a = p - std::min(front, range_m) * dir;
+                        const Eigen::Vector3f b = p + behind * dir;
+                        forEachBlockOnSegment(R * a + t, R * b + t, voxel, emit);
+                      }
+                    });
+  std::vector<std::uint64_t> keys;
+  for (const auto& k : local_keys)
+    keys.insert(keys.end(), k.begin(), k.end());
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  std::vector<std::uint32_t> slots;
+  slots.reserve(keys.size());
+  for (std::uint64_t key : keys)
+    slots.push_back(volume.allocate(unpackBlockIndex(key)));
+  return slots;
+}
+
+inline void updateVoxel(Voxel& v, float tsd, int max_weight) {
+  const int w = v.weight;
+  const float avg = (v.tsd() * static_cast<float>(w) + tsd) / static_cast<float>(w + 1);
+  v.tsd_q = static_cast<std::int16_t>(std::lround(std::clamp(avg, -1.0f, 1.0f) * Voxel::kScale));
+  v.weight = static_cast<std::uint16_t>(std::min(w + 1, max_weight));
+}
+
+inline void updateColor(std::array<std::uint8_t, 3>& c, const std::uint8_t* rgb, int w) {
+  for (int k = 0; k < 3; ++k)
+    c[k] = static_cast<std::uint8_t>((c[k] * w + rgb[k] + (w + 1) / 2) / (w + 1));
+}
+
+template <class Projector>
+void integrateProjective(TsdVolume& volume, const Pose& T_world_sensor, const Projector& projector,
+                         std::span<const Eigen::Vector3f> samples_sensor, bool horizontal_rays) {
+  const Pose T_volume_sensor = volume.T_volume_world() * T_world_sensor;
+  const std::vector<std::uint32_t> slots =
+      allocateBands(volume, T_volume_sensor, samples_sensor, horizontal_rays);
+
+  const Pose T_sensor_volume = T_volume_sensor.inverse();
+  const float voxel = volume.voxelSize();
+  const Eigen::Matrix3f R = T_sensor_volume.linear().cast<float>();
+  const Eigen::Vector3f t = T_sensor_volume.translation().cast<float>();
+  const Eigen::Vector3f step_x = R.col(0) * voxel, step_y = R.col(1) * voxel,
+                        step_z = R.col(2) * voxel;
+  const float inv_trunc = 1.0f / volume.truncation();
+  const float min_sd = -volume.truncation();
+  const int max_weight = volume.config().max_weight;
+  const bool with_color = volume.config().color;
+
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, slots.size(), 4),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                        const std::uint32_t slot = slots[i];
+                        VoxelBlock& block = volume.block(slot);
+                        ColorBlock* colors = with_color ? volume.color(slot) : nullptr;
+                        const VoxelIndex first = firstVoxel(volume.blockIndex(slot));
+                        const Eigen::Vector3f p0 = R * volume.centre(first) + t;
+                        int offset = 0;
+                        for (int z = 0; z < kBlockSide; ++z) {
+                          for (int y = 0; y < kBlockSide; ++y) {
+                            Eigen::Vector3f p = p0 + static_cast<float>(z) * step_z +
+                                                static_cast<float>(y) * step_y;
+                            for (int x = 0; x < kBlockSide; ++x, ++offset, p += step_x) {
+                              float sd;
+                              int pixel;
+                              if (!projector.measure(p, &sd, &pixel) || sd < min_sd) continue;
+                              Voxel& v = block[static_cast<std::size_t>(offset)];
+                              if (colors != nullptr) {
+                                if (const std::uint8_t* rgb = projector.color(pixel))
+                                  updateColor((*colors)[static_cast<std::size_t>(offset)], rgb,
+                                              std::min<int>(v.weight, max_weight - 1));
+                              }
+                              updateVoxel(v, std::min(sd * inv_trunc, 1.0f), max_weight);
+                            }
+                          }
+                        }
+                      }
+                    });
+}
+
+}  // namespace sw::detail

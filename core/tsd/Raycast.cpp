@@ -1,0 +1,223 @@
+#include "core/tsd/Raycast.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace sw {
+namespace {
+
+// A dense table of block slots over the box the rays can reach, so that skipping empty space
+// costs an array read per block instead of a hash probe. Built per raycast from the volume's
+// block list; falls back to the hash table outside the box or when the box would be huge.
+class BlockGrid {
+ public:
+  BlockGrid(const TsdVolume& volume, const Eigen::Vector3f& lo_volume,
+            const Eigen::Vector3f& hi_volume)
+      : volume_(volume) {
+    const float scale = 1.0f / (volume.voxelSize() * kBlockSide);
+    const float shift = 0.5f / kBlockSide;
+    const Eigen::Vector3f lo = lo_volume * scale + Eigen::Vector3f::Constant(shift);
+    const Eigen::Vector3f hi = hi_volume * scale + Eigen::Vector3f::Constant(shift);
+    if (!lo.allFinite() || !hi.allFinite()) return;
+    const Eigen::Vector3f size = hi - lo;
+    if ((size.array() > 4096).any() || size.prod() > 16e6f) return;
+    lo_ = lo.array().floor().cast<int>();
+    n_ = (hi.array().floor().cast<int>() - lo_.array() + 1).matrix();
+    cells_.assign(static_cast<std::size_t>(n_.prod()), TsdVolume::kNoSlot);
+    const auto blocks = volume.blockIndices();
+    for (std::uint32_t s = 0; s < blocks.size(); ++s) {
+      const std::ptrdiff_t c = cellOf(blocks[s]);
+      if (c >= 0) cells_[static_cast<std::size_t>(c)] = s;
+    }
+    dense_ = true;
+  }
+
+  std::uint32_t slot(const BlockIndex& b) const {
+    if (dense_) {
+      const std::ptrdiff_t c = cellOf(b);
+      if (c >= 0) return cells_[static_cast<std::size_t>(c)];
+    }
+    return volume_.findSlot(b);
+  }
+
+ private:
+  std::ptrdiff_t cellOf(const BlockIndex& b) const {
+    const int x = b.x - lo_.x(), y = b.y - lo_.y(), z = b.z - lo_.z();
+    if (x < 0 || y < 0 || z < 0 || x >= n_.x() || y >= n_.y() || z >= n_.z()) return -1;
+    return x + static_cast<std::ptrdiff_t>(n_.x()) * (y + static_cast<std::ptrdiff_t>(n_.y()) * z);
+  }
+
+  const TsdVolume& volume_;
+  Eigen::Vector3i lo_ = Eigen::Vector3i::Zero(), n_ = Eigen::Vector3i::Zero();
+  std::vector<std::uint32_t> cells_;
+  bool dense_ = false;
+};
+
+struct Marcher {
+  const TsdVolume& volume;
+  const BlockGrid& grid;
+  float voxel, trunc, block_scale, block_shift;
+
+  // The nearest voxel at p (volume frame); its weight is 0 where unobserved. `block_exit` is
+  // set to the ray parameter where the ray leaves a missing block.
+  const Voxel* nearest(const Eigen::Vector3f& p, std::uint32_t* slot_cache,
+                       BlockIndex* block_cache) const {
+    const Eigen::Vector3f q = p / voxel;
+    const VoxelIndex v{static_cast<std::int32_t>(std::floor(q.x() + 0.5f)),
+                       static_cast<std::int32_t>(std::floor(q.y() + 0.5f)),
+                       static_cast<std::int32_t>(std::floor(q.z() + 0.5f))};
+    const BlockIndex b = blockOf(v);
+    if (!(b == *block_cache)) {
+      *block_cache = b;
+      *slot_cache = grid.slot(b);
+    }
+    if (*slot_cache == TsdVolume::kNoSlot) return nullptr;
+    return &volume.block(*slot_cache)[static_cast<std::size_t>(offsetInBlock(v))];
+  }
+
+  // Ray parameter at which the ray o + t d leaves the block cell containing o + t d.
+  float blockExit(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float t) const {
+    const Eigen::Vector3f u = (o + t * d) * block_scale + Eigen::Vector3f::Constant(block_shift);
+    const Eigen::Vector3f du = d * block_scale;
+    float exit = std::numeric_limits<float>::infinity();
+    for (int i = 0; i < 3; ++i) {
+      if (du[i] == 0) continue;
+      const float cell = std::floor(u[i]);
+      const float bound = du[i] > 0 ? cell + 1 : cell;
+      exit = std::min(exit, (bound - u[i]) / du[i]);
+    }
+    return t + exit;
+  }
+
+  // First crossing from + to - along o + t d for t in [t0, t1]; the ray parameter or NaN.
+  float march(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float t0, float t1) const {
+    std::uint32_t slot = TsdVolume::kNoSlot;
+    BlockIndex block{std::numeric_limits<std::int32_t>::min(), 0, 0};
+    float t = t0, t_prev = 0, tsd_prev = 0;
+    bool have_prev = false;
+    while (t <= t1) {
+      const Voxel* v = nearest(o + t * d, &slot, &block);
+      if (v == nullptr) {
+        t = blockExit(o, d, t) + 1e-4f;
+        have_prev = false;
+        continue;
+      }
+      if (!v->observed()) {
+        t += voxel;
+        have_prev = false;
+        continue;
+      }
+      const float tsd = v->tsd();
+      if (have_prev && tsd_prev > 0 && tsd <= 0) return refine(o, d, t_prev, tsd_prev, t, tsd);
+      t_prev = t;
+      tsd_prev = tsd;
+      have_prev = true;
+      t += tsd > 0 ? std::max(voxel, tsd * trunc - voxel) : voxel;
+    }
+    return std::numeric_limits<float>::quiet_NaN();
+  }
+
+  // The zero of the trilinear interpolant near the crossing that the nearest-voxel samples
+  // found between ta (positive) and tb (not positive). The two interpolations differ by up to a
+  // voxel, so the bracket is searched again on the trilinear values, in half-voxel steps from a
+  // voxel before ta to a voxel after tb, and then narrowed by regula falsi. Where trilinear is
+  // undefined (an unobserved corner), the nearest-voxel crossing is interpolated linearly.
+  float refine(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float ta, float fa, float tb,
+               float fb) const {
+    const float fallback = ta + (tb - ta) * fa / (fa - fb);
+    const float step = 0.5f * voxel;
+    float t0 = ta - voxel;
+    std::optional<float> f0 = volume.interpolate(o + t0 * d);
+    float t1 = t0, f1 = 0;
+    bool bracketed = false;
+    for (float t = t0 + step; t <= tb + voxel + 1e-6f; t += step) {
+      const std::optional<float> f = volume.interpolate(o + t * d);
+      if (f0 && f && *f0 > 0 && *f <= 0) {
+        t1 = t, f1 = *f;
+        bracketed = true;
+        break;
+      }
+      t0 = t, f0 = f;
+    }
+    if (!bracketed) return fallback;
+    float a = t0, fa0 = *f0, b = t1, fb0 = f1, t = a;
+    for (int i = 0; i < 6; ++i) {
+      t = a + (b - a) * fa0 / (fa0 - fb0);
+      const std::optional<float> f = volume.interpolate(o + t * d);
+      if (!f || std::abs(*f) < 1e-5f) break;
+      if (*f > 0) {
+        a = t, fa0 = *f;
+      } else {
+        b = t, fb0 = *f;
+      }
+    }
+    return t;
+  }
+};
+
+}  // namespace
+
+RaycastResult raycast(const TsdVolume& volume, const Pose& T_world_sensor, const RaySet& rays,
+                      const RaycastConfig& config) {
+  const std::size_t n = rays.size();
+  constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+  RaycastResult result;
+  result.hit.assign(n, 0);
+  result.range_m.assign(n, kNaN);
+  result.points_sensor.assign(n, Eigen::Vector3f::Constant(kNaN));
+  result.normals_sensor.assign(n, Eigen::Vector3f::Constant(kNaN));
+  result.points_world.assign(n, Eigen::Vector3d::Constant(static_cast<double>(kNaN)));
+  result.normals_world.assign(n, Eigen::Vector3f::Constant(kNaN));
+  if (n == 0 || volume.blockCount() == 0) return result;
+
+  const float max_range = config.max_range_m > 0 ? config.max_range_m : rays.max_range_m;
+  const Pose T_volume_sensor = volume.T_volume_world() * T_world_sensor;
+  const Eigen::Matrix3f R = T_volume_sensor.linear().cast<float>();
+  const Eigen::Vector3f t = T_volume_sensor.translation().cast<float>();
+  const Eigen::Matrix3f R_sensor_volume = R.transpose();
+
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(INFINITY), hi = -lo;
+  for (const Eigen::Vector3f& o : rays.origins_sensor) {
+    const Eigen::Vector3f c = R * o + t;
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+  }
+  lo.array() -= max_range;
+  hi.array() += max_range;
+  const BlockGrid grid(volume, lo, hi);
+  const float voxel = volume.voxelSize();
+  const Marcher marcher{
+      volume, grid, voxel, volume.truncation(), 1.0f / (voxel * kBlockSide), 0.5f / kBlockSide};
+
+  std::vector<std::uint8_t>& hit = result.hit;
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                        const Eigen::Vector3f o = R * rays.origins_sensor[i] + t;
+                        const Eigen::Vector3f d = R * rays.directions_sensor[i];
+                        const float t_hit = marcher.march(o, d, config.min_range_m, max_range);
+                        if (!std::isfinite(t_hit)) continue;
+                        const Eigen::Vector3f p = o + t_hit * d;
+                        Eigen::Vector3f gradient;
+                        if (!volume.interpolate(p, &gradient) || !(gradient.squaredNorm() > 0))
+                          continue;
+                        const Eigen::Vector3f normal = gradient.normalized();
+                        hit[i] = 1;
+                        result.range_m[i] = t_hit;
+                        result.points_sensor[i] =
+                            rays.origins_sensor[i] + t_hit * rays.directions_sensor[i];
+                        result.normals_sensor[i] = R_sensor_volume * normal;
+                        result.points_world[i] = volume.toWorld(p);
+                        result.normals_world[i] = normal;  // the volume frame has the world's axes
+                      }
+                    });
+  result.hits = static_cast<std::size_t>(std::count(hit.begin(), hit.end(), 1));
+  return result;
+}
+
+}  // namespace sw

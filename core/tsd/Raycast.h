@@ -1,0 +1,38 @@
+#pragma once
+// Raycasting a TsdVolume from a sensor pose (KinectFusion-style ray marching; the paper's
+// Modelspace view used for alignment).
+//
+// Each ray skips blocks that do not exist, steps through existing ones by the stored distance,
+// and stops at the first crossing from positive (free) to negative tsd. The crossing is located
+// on the trilinear interpolant and the normal is its gradient, pointing into free space, i.e.
+// towards the sensor.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "core/geometry/Pose.h"
+#include "core/tsd/SensorModel.h"
+#include "core/tsd/TsdVolume.h"
+
+namespace sw {
+
+struct RaycastConfig {
+  float min_range_m = 0.05f;  // start this far along each ray
+  float max_range_m = 0;      // 0: the ray set's own max_range_m
+};
+
+// One entry per ray of the RaySet; where hit[i] is 0 the other entries are NaN.
+struct RaycastResult {
+  std::vector<std::uint8_t> hit;
+  std::vector<float> range_m;  // distance along the ray from its origin
+  std::vector<Eigen::Vector3f> points_sensor, normals_sensor;
+  std::vector<Eigen::Vector3d> points_world;
+  std::vector<Eigen::Vector3f> normals_world;
+  std::size_t hits = 0;
+};
+
+RaycastResult raycast(const TsdVolume& volume, const Pose& T_world_sensor, const RaySet& rays,
+                      const RaycastConfig& config = {});
+
+}  // namespace sw
