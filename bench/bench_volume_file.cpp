@@ -114,6 +114,20 @@ void BM_LoadVolumeFile(benchmark::State& state) {
   state.SetBytesProcessed(state.iterations() * fileBytes());
 }
 
+// The floor under loading: allocating the same blocks in an empty volume, without any file.
+// TsdVolume zeroes each new chunk of 1024 blocks, and the first touch of that memory costs page
+// faults; loading pays the same before it copies a single voxel.
+void BM_AllocateBlocksOnly(benchmark::State& state) {
+  const sw::TsdVolume& v = shaft();
+  for (auto _ : state) {
+    sw::TsdVolume fresh(v.config(), v.origin());
+    for (const sw::BlockIndex& b : v.blockIndices())
+      fresh.allocate(b);
+    benchmark::DoNotOptimize(fresh.blockCount());
+  }
+  state.SetBytesProcessed(state.iterations() * fileBytes());
+}
+
 std::vector<std::byte> someBytes() {
   std::vector<std::byte> data(std::size_t{64} << 20);
   for (std::size_t i = 0; i < data.size(); ++i)
@@ -138,8 +152,9 @@ void BM_Crc32cPortable(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_WriteVolumeStream)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SaveVolumeFile)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_LoadVolumeFile)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SaveVolumeFile)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LoadVolumeFile)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_AllocateBlocksOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Crc32c)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Crc32cPortable)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -90,4 +90,14 @@ long Args::integer(const std::string& name, long fallback, long min, long max) c
   return x;
 }
 
+void checkOutputFile(const std::string& option, const std::filesystem::path& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    throw UsageError(option + ": " + path.string() + " is a directory; give a file name");
+  const fs::path dir = path.parent_path();
+  if (!dir.empty() && !fs::is_directory(dir, ec))
+    throw UsageError(option + ": directory " + dir.string() + " does not exist");
+}
+
 }  // namespace sw::cli

@@ -2,6 +2,7 @@
 // A small, strict argument parser: options are declared, unknown ones are usage errors, and
 // numbers are checked.
 
+#include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
@@ -34,5 +35,9 @@ class Args {
   std::map<std::string, bool> flags_;
   std::vector<std::string> positional_;
 };
+
+// Checks, before any work is done, that an output file can be created where `path` says: its
+// directory exists and `path` is not itself a directory. Throws UsageError naming `option`.
+void checkOutputFile(const std::string& option, const std::filesystem::path& path);
 
 }  // namespace sw::cli

@@ -40,6 +40,7 @@ int runFuse(const std::vector<std::string>& args, Progress& progress) {
   }
   config.cylindrical.slice_height_m = a.number("--slice-height", 0.0, 0.001, 10.0);
   const std::filesystem::path out = a.required("--out");
+  checkOutputFile("--out", out);
   const std::filesystem::path in = a.positional()[0];
 
   const Campaign campaign = loadCampaign(in);

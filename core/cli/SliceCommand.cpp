@@ -31,9 +31,10 @@ int runSlice(const std::vector<std::string>& args, Progress& progress) {
                 {"--no-annotations", "", "only the data: no title, scale bar or legend"}},
                1, 1);
   // Depth below the collar is -z (DESIGN.md); above the collar is allowed (negative depth).
-  const double depth = a.number("--depth", NAN, -1e6, 1e6);
+  const double depth = a.number("--depth", std::nan(""), -1e6, 1e6);
   if (std::isnan(depth)) throw UsageError("--depth is required");
   const std::filesystem::path out = a.required("--out");
+  checkOutputFile("--out", out);
   SliceRenderOptions options;
   options.min_size_px = static_cast<int>(a.integer("--size", options.min_size_px, 16, 8192));
   options.annotate = !a.flag("--no-annotations");

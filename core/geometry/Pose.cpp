@@ -28,7 +28,7 @@ std::optional<Pose> poseFromRowMajor(const std::array<double, 16>& m, std::strin
       std::abs(M(3, 3) - 1.0) > 1e-9)
     return fail("last row is not 0 0 0 1");
   const Eigen::Matrix3d R = M.topLeftCorner<3, 3>();
-  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-4)
+  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 2e-3)
     return fail("rotation part is not orthonormal");
   if (R.determinant() < 0) return fail("rotation part is a reflection (determinant -1)");
   Pose T = Pose::Identity();

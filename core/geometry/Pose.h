@@ -15,7 +15,8 @@ std::array<double, 16> toRowMajor(const Pose& T);
 
 // Builds a pose from 16 row-major numbers. Returns nullopt with `why` set when the numbers are
 // not finite, the last row is not (0 0 0 1), or the rotation part is not orthonormal with
-// determinant +1 (tolerance 1e-4, to allow for six printed digits). The rotation is
+// determinant +1 (tolerance 2e-3 on RᵀR - I: six printed digits, and real trackers, whose
+// poses deviate by up to ~2e-4 (7-Scenes), must pass). The rotation is
 // re-orthonormalised so that small rounding does not accumulate.
 std::optional<Pose> poseFromRowMajor(const std::array<double, 16>& m, std::string* why);
 

@@ -78,6 +78,7 @@ FuseResult fuseCampaign(const Campaign& campaign, const FuseConfig& config, Prog
             progress.update("fusing", static_cast<double>(result.frames) / static_cast<double>(n));
           }));
   progress.checkCancel();
+  result.volume.removeUnobservedBlocks();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -135,8 +135,11 @@ PointsModel::PointsModel(PointCloud points_sensor, float truncation_m)
     pixels_[k].point += points_.points[i];
     ++pixels_[k].count;
   }
-  for (CubeMapPixel& px : pixels_)
-    if (px.count > 0) px.point /= static_cast<float>(px.count);
+  for (CubeMapPixel& px : pixels_) {
+    if (px.count == 0) continue;
+    px.point /= static_cast<float>(px.count);
+    samples_.push_back(px.point);
+  }
 
   // Normals from the neighbours within the face (central differences where both exist), kept
   // only when the neighbours lie on one surface with the pixel and the patch is not seen edge-on.
@@ -176,7 +179,9 @@ PointsModel::PointsModel(PointCloud points_sensor, float truncation_m)
 
 void PointsModel::integrate(TsdVolume& volume, const Pose& T_world_sensor) const {
   const detail::CubeProjector projector{pixels_.data(), rgb_.empty() ? nullptr : rgb_.data(), n_};
-  detail::integrateProjective(volume, T_world_sensor, projector, points_.points, false);
+  // Bands follow the pixels' mean points, which are what the voxels are compared with: an
+  // outlier that the pixel left out allocates no block.
+  detail::integrateProjective(volume, T_world_sensor, projector, samples_, false);
 }
 
 RaySet PointsModel::rays(int /*stride*/) const {

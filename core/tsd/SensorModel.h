@@ -69,6 +69,7 @@ class PointsModel final : public SensorModel {
   PointCloud points_;
   int n_ = 0;  // pixels along a cube face edge
   std::vector<CubeMapPixel> pixels_;
+  std::vector<Eigen::Vector3f> samples_;  // mean points of the measured pixels
   std::vector<std::array<std::uint8_t, 3>> rgb_;  // per pixel when the points have colour
 };
 

@@ -1,9 +1,16 @@
 #include "core/tsd/TsdVolume.h"
 
+#include <sys/mman.h>
+
+#include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <new>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace sw {
 
@@ -34,6 +41,22 @@ TsdVolume::TsdVolume(const VolumeConfig& config, const Eigen::Vector3d& origin_h
   origin_ = (origin_hint / config_.voxel_size_m).array().round().matrix() * config_.voxel_size_m;
   table_.assign(64, TableEntry{0, kNoSlot});
   table_shift_ = 64 - 6;
+}
+
+void TsdVolume::HugeFree::operator()(void* p) const {
+  std::free(p);
+}
+
+template <class T>
+TsdVolume::HugePtr<T> TsdVolume::allocateZeroed() {
+  static_assert(std::is_trivially_copyable_v<T>);
+  constexpr std::size_t kHuge = std::size_t{1} << 21;
+  const std::size_t bytes = (sizeof(T) + kHuge - 1) / kHuge * kHuge;
+  void* p = std::aligned_alloc(kHuge, bytes);
+  if (p == nullptr) throw std::bad_alloc();
+  madvise(p, bytes, MADV_HUGEPAGE);  // a hint; without huge pages this is plain memory
+  std::memset(p, 0, sizeof(T));      // all voxels unobserved (tsd 0, weight 0)
+  return HugePtr<T>(static_cast<T*>(p));
 }
 
 TsdVolume::TsdVolume(TsdVolume&&) noexcept = default;
@@ -85,8 +108,8 @@ std::uint32_t TsdVolume::allocate(const BlockIndex& b) {
   }
   const auto slot = static_cast<std::uint32_t>(keys_.size());
   if ((slot >> kChunkShift) >= chunks_.size()) {
-    chunks_.push_back(std::make_unique<Chunk>());
-    if (config_.color) color_chunks_.push_back(std::make_unique<ColorChunk>());
+    chunks_.push_back(allocateZeroed<Chunk>());
+    if (config_.color) color_chunks_.push_back(allocateZeroed<ColorChunk>());
   }
   keys_.push_back(b);
   table_[i] = TableEntry{key, slot};
@@ -96,17 +119,53 @@ std::uint32_t TsdVolume::allocate(const BlockIndex& b) {
 }
 
 void TsdVolume::growTable() {
-  std::vector<TableEntry> old = std::move(table_);
-  table_.assign(old.size() * 2, TableEntry{0, kNoSlot});
+  rebuildTable(table_.size() * 2);
+}
+
+void TsdVolume::rebuildTable(std::size_t capacity) {
+  table_.assign(capacity, TableEntry{0, kNoSlot});
   table_shift_ = 64 - std::countr_zero(table_.size());
   const std::size_t mask = table_.size() - 1;
-  for (const TableEntry& e : old) {
-    if (e.slot == kNoSlot) continue;
-    std::size_t i = probeStart(e.key);
+  for (std::uint32_t slot = 0; slot < keys_.size(); ++slot) {
+    const std::uint64_t key = packBlockIndex(keys_[slot]);
+    std::size_t i = probeStart(key);
     while (table_[i].slot != kNoSlot)
       i = (i + 1) & mask;
-    table_[i] = e;
+    table_[i] = TableEntry{key, slot};
   }
+}
+
+std::size_t TsdVolume::removeUnobservedBlocks() {
+  std::uint32_t kept = 0;
+  for (std::uint32_t slot = 0; slot < keys_.size(); ++slot) {
+    const VoxelBlock& b = block(slot);
+    const bool observed =
+        std::any_of(b.begin(), b.end(), [](const Voxel& v) { return v.observed(); });
+    if (!observed) continue;
+    if (kept != slot) {
+      keys_[kept] = keys_[slot];
+      block(kept) = b;
+      if (config_.color) *color(kept) = *color(slot);
+    }
+    ++kept;
+  }
+  const std::size_t removed = keys_.size() - kept;
+  if (removed == 0) return 0;
+  keys_.resize(kept);
+  keys_.shrink_to_fit();
+  const std::size_t chunks = (kept + kChunkMask) >> kChunkShift;
+  chunks_.resize(chunks);
+  if (config_.color) color_chunks_.resize(chunks);
+  // The freed tail of the last chunk must read as unobserved when it is allocated again.
+  for (std::uint32_t slot = kept; slot < (chunks << kChunkShift); ++slot) {
+    block(slot) = VoxelBlock{};
+    if (config_.color) *color(slot) = ColorBlock{};
+  }
+  std::size_t capacity = 64;
+  while (capacity < 2 * keys_.size() + 2)
+    capacity *= 2;
+  rebuildTable(capacity);
+  return removed;
 }
 
 ColorBlock* TsdVolume::color(std::uint32_t slot) {

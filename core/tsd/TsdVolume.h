@@ -125,6 +125,11 @@ class TsdVolume {
   std::optional<float> interpolate(const Eigen::Vector3f& p_volume,
                                    Eigen::Vector3f* gradient) const;
 
+  // Drops the blocks without a single observed voxel (allocated along a band that no
+  // measurement then confirmed) and compacts the rest in place, keeping their order. Slots
+  // change. Returns the number of blocks removed.
+  std::size_t removeUnobservedBlocks();
+
   // Bytes held by voxel blocks, colour and the hash table.
   std::size_t memoryBytes() const;
   // Number of observed voxels.
@@ -148,6 +153,7 @@ class TsdVolume {
   };
 
   void growTable();
+  void rebuildTable(std::size_t capacity);
   std::size_t probeStart(std::uint64_t key) const;
 
   VolumeConfig config_;
@@ -155,8 +161,19 @@ class TsdVolume {
   float truncation_ = 0;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   std::vector<BlockIndex> keys_;
-  std::vector<std::unique_ptr<Chunk>> chunks_;
-  std::vector<std::unique_ptr<ColorChunk>> color_chunks_;
+  // Chunks are 2 MB of voxels, allocated 2 MB-aligned and offered to the kernel as huge pages:
+  // zeroing a fresh chunk then costs one page fault instead of 512, which dominated loading a
+  // volume file on this machine (0.75 s of 1 s for 92k blocks).
+  struct HugeFree {
+    void operator()(void* p) const;
+  };
+  template <class T>
+  using HugePtr = std::unique_ptr<T, HugeFree>;
+  template <class T>
+  static HugePtr<T> allocateZeroed();
+
+  std::vector<HugePtr<Chunk>> chunks_;
+  std::vector<HugePtr<ColorChunk>> color_chunks_;
   std::vector<TableEntry> table_;  // power-of-two size; slot kNoSlot marks an empty entry
   int table_shift_ = 64;
 };

@@ -9,7 +9,6 @@
 #include <fstream>
 #include <limits>
 #include <numeric>
-#include <optional>
 #include <stdexcept>
 #include <string_view>
 #include <tuple>
@@ -54,8 +53,16 @@ std::size_t recordBytes(bool color) {
   return kIndexBytes + kVoxelBytes + (color ? kColorBytes : 0);
 }
 
+// Built by appending: GCC 12 at -O3 reports a false -Wrestrict for "(" + std::string&&.
 std::string blockName(const BlockIndex& b) {
-  return "(" + std::to_string(b.x) + ", " + std::to_string(b.y) + ", " + std::to_string(b.z) + ")";
+  std::string out = "(";
+  out += std::to_string(b.x);
+  out += ", ";
+  out += std::to_string(b.y);
+  out += ", ";
+  out += std::to_string(b.z);
+  out += ')';
+  return out;
 }
 
 // ---- writing ---------------------------------------------------------------------------------
@@ -143,7 +150,7 @@ class Sink {
   }
 
  private:
-  static constexpr std::size_t kCapacity = std::size_t{1} << 20;
+  static constexpr std::size_t kCapacity = std::size_t{256} << 10;  // large writes, little memory
 
   void flush() {
     crc_ = crc32c(buffer_, crc_);
@@ -269,24 +276,22 @@ Header parseHeader(std::string_view text, std::size_t text_offset, std::uint32_t
   return out;
 }
 
-struct Problem {
-  std::size_t at;
-  std::string what;
-};
-
-// Copies one block record into the volume. Returns the first problem instead of throwing, so
-// that the caller can report a checksum mismatch (damage) ahead of what the damage looks like.
-std::optional<Problem> readBlock(const std::byte* rec, std::size_t at, int max_weight,
-                                 TsdVolume& volume) {
+// Copies the block record at byte `at` into the volume, checking it on the way.
+void readBlock(std::span<const std::byte> bytes, std::size_t at, int max_weight, TsdVolume& volume,
+               const std::string& name) {
+  auto fail = [&](std::size_t where, const std::string& problem) {
+    throw InputError(name, InputLocation::atByte(where), problem);
+  };
+  const std::byte* rec = bytes.data() + at;
   const BlockIndex b{loadLittle<std::int32_t>(rec), loadLittle<std::int32_t>(rec + 4),
                      loadLittle<std::int32_t>(rec + 8)};
   if (!inPackableRange(b))
-    return Problem{at, "block index " + blockName(b) + " outside the volume's range (each " +
-                           "coordinate from " + std::to_string(-kBlockIndexLimit) + " to " +
-                           std::to_string(kBlockIndexLimit - 1) + ")"};
+    fail(at, "block index " + blockName(b) + " outside the volume's range (each " +
+                 "coordinate from " + std::to_string(-kBlockIndexLimit) + " to " +
+                 std::to_string(kBlockIndexLimit - 1) + ")");
   const std::size_t before = volume.blockCount();
   const std::uint32_t slot = volume.allocate(b);
-  if (volume.blockCount() == before) return Problem{at, "duplicate block index " + blockName(b)};
+  if (volume.blockCount() == before) fail(at, "duplicate block index " + blockName(b));
 
   const std::byte* voxels = rec + kIndexBytes;
   VoxelBlock& dst = volume.block(slot);
@@ -305,20 +310,20 @@ std::optional<Problem> readBlock(const std::byte* rec, std::size_t at, int max_w
     max_seen = std::max<int>(max_seen, v.weight);
   }
   if (min_tsd < kMinTsd || max_seen > max_weight) {
+    auto where = [&](std::size_t i) {
+      return "block " + blockName(b) + ", voxel " + std::to_string(i) + ": ";
+    };
     for (std::size_t i = 0; i < dst.size(); ++i) {
-      const std::string where = "block " + blockName(b) + ", voxel " + std::to_string(i) + ": ";
       if (dst[i].tsd_q < kMinTsd)
-        return Problem{at + kIndexBytes + 4 * i, where + "tsd_q " + std::to_string(dst[i].tsd_q) +
-                                                     " is outside [-32767, 32767]"};
+        fail(at + kIndexBytes + 4 * i,
+             where(i) + "tsd_q " + std::to_string(dst[i].tsd_q) + " is outside [-32767, 32767]");
       if (dst[i].weight > max_weight)
-        return Problem{at + kIndexBytes + 4 * i + 2,
-                       where + "weight " + std::to_string(dst[i].weight) + " exceeds max_weight " +
-                           std::to_string(max_weight)};
+        fail(at + kIndexBytes + 4 * i + 2, where(i) + "weight " + std::to_string(dst[i].weight) +
+                                               " exceeds max_weight " + std::to_string(max_weight));
     }
   }
   if (ColorBlock* rgb = volume.color(slot); rgb != nullptr)
     std::memcpy(rgb->data(), voxels + kVoxelBytes, kColorBytes);
-  return std::nullopt;
 }
 
 LoadedVolume parse(std::span<const std::byte> bytes, const std::string& name, Progress& progress) {
@@ -369,27 +374,24 @@ LoadedVolume parse(std::span<const std::byte> bytes, const std::string& name, Pr
   if (trailer_count != n)
     fail(size - kTrailerBytes, "the trailer's block count " + std::to_string(trailer_count) +
                                    " differs from the header's block_count " + std::to_string(n));
+  // Checked before the blocks, so that damage is called damage rather than whatever the damaged
+  // bytes look like, and nothing is allocated for a damaged file. (Hardware CRC-32C runs at
+  // several GB/s: a second pass over the mapped file costs little beside the copy.)
   const auto stored_crc = cur.read<std::uint32_t>("checksum");
+  if (crc32c(bytes.first(size - 4)) != stored_crc)
+    fail(size - 4, "checksum mismatch: the file is damaged");
 
   LoadedVolume out{TsdVolume(header.config, header.origin), std::move(header.info)};
   const std::size_t blocks_at = kPreambleBytes + header_bytes;
-  std::uint32_t crc = crc32c(bytes.first(blocks_at));
-  std::optional<Problem> problem;
   ProgressCounter counter(progress, "reading volume", n);
   for (std::uint64_t i = 0; i < n; ++i) {
-    const std::size_t at = blocks_at + i * record;
-    const std::byte* rec = bytes.data() + at;
-    crc = crc32c({rec, record}, crc);
-    if (!problem) problem = readBlock(rec, at, header.config.max_weight, out.volume);
+    readBlock(bytes, blocks_at + i * record, header.config.max_weight, out.volume, name);
     if ((i + 1) % kProgressBlocks == 0) {
       progress.checkCancel();
       counter.add(kProgressBlocks);
     }
   }
   counter.add(n % kProgressBlocks);
-  crc = crc32c(bytes.subspan(size - kTrailerBytes, 8), crc);
-  if (crc != stored_crc) fail(size - 4, "checksum mismatch: the file is damaged");
-  if (problem) fail(problem->at, problem->what);
   return out;
 }
 

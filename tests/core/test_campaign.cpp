@@ -132,3 +132,23 @@ TEST(Campaign, MissingDirectoryIsAnInputError) {
 
 }  // namespace
 }  // namespace sw
+
+namespace sw {
+namespace {
+
+// Real trackers write rotations that are orthonormal only to a few 1e-4 (7-Scenes: 1.6e-4);
+// they are accepted and re-orthonormalised. A scaled matrix is not.
+TEST(Pose, AcceptsTrackerRoundingAndReorthonormalises) {
+  std::array<double, 16> m{1.0003, 0.0002, 0, 0.5, -0.0002, 0.9998, 0, 0, 0, 0, 1, -3, 0, 0, 0, 1};
+  std::string why;
+  const auto T = poseFromRowMajor(m, &why);
+  ASSERT_TRUE(T.has_value()) << why;
+  EXPECT_LT((T->linear().transpose() * T->linear() - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(T->translation().z(), -3.0);
+  m[0] = 1.01;
+  EXPECT_FALSE(poseFromRowMajor(m, &why).has_value());
+  EXPECT_EQ(why, "rotation part is not orthonormal");
+}
+
+}  // namespace
+}  // namespace sw

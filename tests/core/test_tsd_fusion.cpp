@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/tsd/Mesh.h"
 #include "core/tsd/Raycast.h"
 #include "core/tsd/SensorModel.h"
 #include "core/tsd/TsdVolume.h"
@@ -272,6 +273,25 @@ TEST(Fusion, EverySensorModelGivesTheSameSurface) {
     EXPECT_LT(other.median_abs, 0.25 * v.voxel_size_m) << m.name;
     EXPECT_LT(other.p95_abs, v.voxel_size_m) << m.name;
   }
+}
+
+// The mesh the 3D view and `shaftwatch mesh` show: its vertices against the true surface, over
+// the stretch seen from above and below.
+TEST(Fusion, NoiseFreeMeshVerticesWithinAQuarterVoxel) {
+  const SimulatedFrames f = test::simulateFrames(test::shortShaftConfig(6, 0.0));
+  const TsdVolume volume = fusePoints(f, defaultVolume());
+  const TriangleMesh mesh = extractMesh(volume);
+  std::vector<double> errors;
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const Eigen::Vector3d p = mesh.absolute(i);
+    if (p.z() > -2.5 || p.z() < -5.5) continue;
+    errors.push_back(
+        test::signedErrorToTruth(f.model.reference, p, mesh.normals[i].cast<double>()));
+  }
+  const ErrorStats s = test::errorStats(errors);
+  print("noise-free mesh vertices", s);
+  ASSERT_GT(s.count, 50000u);
+  EXPECT_LT(s.mean_abs, 0.25 * 0.02);
 }
 
 }  // namespace
