@@ -4,8 +4,13 @@ find_package(benchmark REQUIRED)
 # pkg-config (TOOLCHAIN.md item 2); used only here and in the tests, never in core.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PCL_IO IMPORTED_TARGET pcl_io)
+# Open3D 0.16 (Debian's libopen3d-dev) is the peer of the TSD integration; it is linked into
+# bench_open3d only, never into core or the tests.
+find_package(Open3D QUIET)
+find_package(OpenMP COMPONENTS CXX)
 
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+list(REMOVE_ITEM bench_sources ${CMAKE_CURRENT_SOURCE_DIR}/bench_open3d.cpp)
 foreach(src IN LISTS bench_sources)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -16,3 +21,17 @@ foreach(src IN LISTS bench_sources)
   endif()
   shaftwatch_set_warnings(${name})
 endforeach()
+
+if(Open3D_FOUND AND OpenMP_CXX_FOUND)
+  add_executable(bench_open3d bench_open3d.cpp)
+  target_link_libraries(bench_open3d PRIVATE shaftwatch_core benchmark::benchmark Open3D::Open3D
+                                             OpenMP::OpenMP_CXX ${OpenCV_LIBS})
+  target_include_directories(bench_open3d SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  # The real RGB-D frames (../shared/data/real/rgbd-7scenes); SHAFTWATCH_REAL_DATA in the
+  # environment overrides the directory at run time.
+  target_compile_definitions(bench_open3d PRIVATE
+    SHAFTWATCH_REAL_DATA="${PROJECT_SOURCE_DIR}/../shared/data/real")
+  shaftwatch_set_warnings(bench_open3d)
+else()
+  message(STATUS "Open3D or OpenMP not found: bench_open3d is not built")
+endif()

@@ -7,6 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "core/tsd/Mesh.h"
 
@@ -42,57 +46,75 @@ const sw::TsdVolume& shaftWall() {
   return volume;
 }
 
-void report(benchmark::State& state, const sw::TsdVolume& volume, std::size_t triangles) {
+// glibc hands large freed blocks back to the kernel, so every iteration first-touches fresh pages
+// for its output (an 11 MB mesh here, about 2,900 faults per call). On the shared VM a fault
+// costs about 10 us (bare metal: well under 1 us), which is more than the extraction itself. The
+// "Warm" variants keep freed memory in the process (they run after the cold ones, and the setting
+// stays), so they measure the extraction; the cold ones measure what a one-shot command sees.
+void keepFreedMemory() {
+#ifdef __GLIBC__
+  static const bool once = [] {
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
+    return true;
+  }();
+  (void)once;
+#endif
+}
+
+template <typename Extract>
+void run(benchmark::State& state, bool one_thread, bool warm, Extract&& extract) {
+  if (warm) keepFreedMemory();
+  const sw::TsdVolume& volume = shaftWall();
+  tbb::task_arena arena(one_thread ? 1 : tbb::task_arena::automatic);
+  std::size_t n = 0;
+  for (auto _ : state)
+    arena.execute([&] { n = extract(volume); });
   state.counters["voxels_per_second"] =
       benchmark::Counter(static_cast<double>(volume.blockCount() * sw::kBlockVoxels),
                          benchmark::Counter::kIsIterationInvariantRate);
   state.counters["blocks"] = static_cast<double>(volume.blockCount());
-  state.counters["triangles"] = static_cast<double>(triangles);
+  state.counters["output"] = static_cast<double>(n);  // triangles or points
 }
 
-void BM_MeshShaftWall(benchmark::State& state) {
-  const sw::TsdVolume& volume = shaftWall();
-  std::size_t triangles = 0;
-  for (auto _ : state) {
-    const sw::TriangleMesh mesh = sw::extractMesh(volume);
-    triangles = mesh.triangles.size();
-    benchmark::DoNotOptimize(mesh.vertices.data());
-  }
-  report(state, volume, triangles);
+std::size_t mesh(const sw::TsdVolume& volume) {
+  const sw::TriangleMesh m = sw::extractMesh(volume);
+  benchmark::DoNotOptimize(m.vertices.data());
+  return m.triangles.size();
 }
 
-void BM_MeshShaftWallOneThread(benchmark::State& state) {
-  const sw::TsdVolume& volume = shaftWall();
-  tbb::task_arena arena(1);
-  std::size_t triangles = 0;
-  for (auto _ : state) {
-    arena.execute([&] {
-      const sw::TriangleMesh mesh = sw::extractMesh(volume);
-      triangles = mesh.triangles.size();
-      benchmark::DoNotOptimize(mesh.vertices.data());
-    });
-  }
-  report(state, volume, triangles);
+std::size_t points(const sw::TsdVolume& volume) {
+  const sw::SurfacePoints p = sw::extractSurfacePoints(volume);
+  benchmark::DoNotOptimize(p.points.data());
+  return p.points.size();
 }
 
-void BM_SurfacePointsShaftWallOneThread(benchmark::State& state) {
-  const sw::TsdVolume& volume = shaftWall();
-  tbb::task_arena arena(1);
-  std::size_t points = 0;
-  for (auto _ : state) {
-    arena.execute([&] {
-      const sw::SurfacePoints sp = sw::extractSurfacePoints(volume);
-      points = sp.points.size();
-      benchmark::DoNotOptimize(sp.points.data());
-    });
-  }
-  report(state, volume, 0);
-  state.counters["points"] = static_cast<double>(points);
+void BM_MeshShaftWall(benchmark::State& s) {
+  run(s, false, false, mesh);
+}
+void BM_MeshShaftWallOneThread(benchmark::State& s) {
+  run(s, true, false, mesh);
+}
+void BM_SurfacePointsShaftWallOneThread(benchmark::State& s) {
+  run(s, true, false, points);
+}
+void BM_MeshShaftWallWarm(benchmark::State& s) {
+  run(s, false, true, mesh);
+}
+void BM_MeshShaftWallOneThreadWarm(benchmark::State& s) {
+  run(s, true, true, mesh);
+}
+void BM_SurfacePointsShaftWallOneThreadWarm(benchmark::State& s) {
+  run(s, true, true, points);
 }
 
 }  // namespace
 
+// Real time: the default variants run on several threads.
 BENCHMARK(BM_MeshShaftWall)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_MeshShaftWallOneThread)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SurfacePointsShaftWallOneThread)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MeshShaftWallWarm)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MeshShaftWallOneThreadWarm)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SurfacePointsShaftWallOneThreadWarm)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

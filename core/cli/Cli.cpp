@@ -36,10 +36,10 @@ const std::vector<Command>& commands() {
        "fuse CAMPAIGN --out VOLUME [--voxel M] [--truncation M] [--free-space M] [--max-weight N]\n"
        "                   [--projection cube-map|cylindrical] [--slice-height M] [--color]",
        "fuse a campaign into a TSD volume file", &runFuse, ""},
-      {"mesh", "mesh VOLUME --out MESH.ply", "extract the surface of a volume", &runMesh, ""},
+      {"mesh", "mesh VOLUME --out MESH.ply [--relative]", "extract the surface of a volume",
+       &runMesh, ""},
       {"slice", "slice VOLUME --depth D --out PNG [--size PX] [--no-annotations]",
-       "draw the red/blue slice at depth D",
-       &runSlice, ""},
+       "draw the red/blue slice at depth D", &runSlice, ""},
       {"align", "align REFERENCE CURRENT --out DIR", "correct the drift of CURRENT", nullptr,
        "drift-correcting alignment (issue 4)"},
       {"diff", "diff REFERENCE CURRENT --out changes.json", "compare two volumes or campaigns",

@@ -20,6 +20,7 @@ int runMesh(const std::vector<std::string>& args, Progress& progress) {
                  "instead of absolute double coordinates"}},
                1, 1);
   const std::filesystem::path out = a.required("--out");
+  checkOutputFile("--out", out);
   const std::filesystem::path volume_path = a.positional()[0];
   MeshPlyOptions options;
   options.absolute_double = !a.flag("--relative");

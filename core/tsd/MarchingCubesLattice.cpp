@@ -1,66 +1,80 @@
 #include "core/tsd/MarchingCubesLattice.h"
 
-#include <cmath>
+#include <cstring>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 namespace sw::mc {
 namespace {
 
 constexpr std::uint16_t kOwnBits = 0x1FE;  // padded bits 1..8: local x 0..7
 
-// Eight bits of row (y, z) of a block's mask, 0 for a missing block.
-std::uint16_t rowOf(const std::vector<BlockBits>& bits, std::uint32_t slot, bool negative, int ly,
-                    int lz) {
-  if (slot == TsdVolume::kNoSlot) return 0;
-  const BlockBits& b = bits[slot];
-  const std::uint64_t m = (negative ? b.negative : b.observed)[static_cast<std::size_t>(lz)];
-  return static_cast<std::uint16_t>((m >> (kBlockSide * ly)) & 0xFF);
+// Eight 0/1 bytes (first byte lowest) packed into eight bits: the multiplier moves byte k to bit
+// 56 + k, and no two partial products meet, so nothing carries.
+std::uint64_t packFlags(const std::uint8_t* flags) {
+  if constexpr (std::endian::native == std::endian::little) {
+    std::uint64_t w;
+    std::memcpy(&w, flags, sizeof w);
+    return (w * 0x0102040810204080ull) >> 56;
+  } else {
+    std::uint64_t w = 0;
+    for (int k = 0; k < 8; ++k)
+      w |= std::uint64_t{flags[k]} << k;
+    return w;
+  }
 }
 
-float gradientAlong(const Neighbourhood& nb, int x, int y, int z, int axis, float t0) {
-  const int dx = axis == 0, dy = axis == 1, dz = axis == 2;
-  const Voxel& p = nb.voxel(x + dx, y + dy, z + dz);
-  const Voxel& m = nb.voxel(x - dx, y - dy, z - dz);
-  if (p.observed() && m.observed()) return 0.5f * (p.tsd() - m.tsd());
-  if (p.observed()) return p.tsd() - t0;
-  if (m.observed()) return t0 - m.tsd();
-  return 0.0f;
-}
-
-// Per voxel step; only the direction is used.
-Eigen::Vector3f gradientAt(const Neighbourhood& nb, int x, int y, int z, float t0) {
-  return {gradientAlong(nb, x, y, z, 0, t0), gradientAlong(nb, x, y, z, 1, t0),
-          gradientAlong(nb, x, y, z, 2, t0)};
+BlockBits bitsOf(const VoxelBlock& block) {
+  BlockBits b;
+  std::uint64_t any_neg = 0, any_free = 0;
+  for (std::size_t z = 0; z < kBlockSide; ++z) {
+    // Voxel (x, y, z) is element x + 8 y of the slice: bit x + 8 y of the masks. The flags are
+    // computed first so that the comparisons vectorise.
+    const Voxel* v = &block[z * kBlockSide * kBlockSide];
+    std::array<std::uint8_t, 64> obs_flags, neg_flags;
+    for (std::size_t j = 0; j < 64; ++j) {
+      obs_flags[j] = v[j].weight != 0;
+      neg_flags[j] = v[j].tsd_q < 0 && v[j].weight != 0;
+    }
+    std::uint64_t obs = 0, neg = 0;
+    for (std::size_t r = 0; r < kBlockSide; ++r) {
+      obs |= packFlags(&obs_flags[8 * r]) << (8 * r);
+      neg |= packFlags(&neg_flags[8 * r]) << (8 * r);
+    }
+    b.observed[z] = obs;
+    b.negative[z] = neg;
+    any_neg |= neg;
+    any_free |= obs & ~neg;
+  }
+  b.any_negative = any_neg != 0;
+  b.any_free = any_free != 0;
+  return b;
 }
 
 }  // namespace
 
-const Voxel Neighbourhood::kUnobserved{};
+void adviseHugePages(const void* data, std::size_t bytes) {
+#ifdef __linux__
+  constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHuge - 1) & ~(kHuge - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHuge - 1);
+  // Only a hint: where it fails (no THP in this kernel) the pages are simply small.
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
 
 std::vector<BlockBits> computeBlockBits(const TsdVolume& volume) {
-  std::vector<BlockBits> out(volume.blockCount());
+  std::vector<BlockBits> out;
+  resizeForOutput(out, volume.blockCount());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, out.size(), 256),
                     [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t s = r.begin(); s != r.end(); ++s) {
-                        const VoxelBlock& block = volume.block(static_cast<std::uint32_t>(s));
-                        BlockBits& b = out[s];
-                        std::uint64_t any_obs = 0, any_neg = 0, any_free = 0;
-                        for (std::size_t z = 0; z < kBlockSide; ++z) {
-                          std::uint64_t obs = 0, neg = 0;
-                          const Voxel* v = &block[z * kBlockSide * kBlockSide];
-                          for (unsigned j = 0; j < 64; ++j) {
-                            obs |= static_cast<std::uint64_t>(v[j].weight != 0) << j;
-                            neg |= static_cast<std::uint64_t>(v[j].tsd_q < 0) << j;
-                          }
-                          neg &= obs;
-                          b.observed[z] = obs;
-                          b.negative[z] = neg;
-                          any_obs |= obs;
-                          any_neg |= neg;
-                          any_free |= obs & ~neg;
-                        }
-                        b.any_negative = any_neg != 0;
-                        b.any_free = any_free != 0;
-                      }
+                      for (std::size_t s = r.begin(); s != r.end(); ++s)
+                        out[s] = bitsOf(volume.block(static_cast<std::uint32_t>(s)));
                     });
   return out;
 }
@@ -70,8 +84,6 @@ bool Neighbourhood::loadForward(const TsdVolume& volume, std::uint32_t slot,
   index_ = volume.blockIndex(slot);
   first_ = firstVoxel(index_);
   slots_.fill(TsdVolume::kNoSlot);
-  blocks_.fill(nullptr);
-  colors_.fill(nullptr);
   bool any_negative = false, any_free = false;
   for (int dz = 0; dz <= 1; ++dz)
     for (int dy = 0; dy <= 1; ++dy)
@@ -90,32 +102,54 @@ bool Neighbourhood::loadForward(const TsdVolume& volume, std::uint32_t slot,
 void Neighbourhood::loadRest(const TsdVolume& volume) {
   for (int dz = -1; dz <= 1; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const auto i = static_cast<std::size_t>(neighbourIndex(dx, dy, dz));
+      for (int dx = -1; dx <= 1; ++dx)
         if (dx < 0 || dy < 0 || dz < 0)
-          slots_[i] = volume.findSlot({index_.x + dx, index_.y + dy, index_.z + dz});
-        if (slots_[i] == TsdVolume::kNoSlot) continue;
-        blocks_[i] = &volume.block(slots_[i]);
-        colors_[i] = volume.color(slots_[i]);
-      }
+          slots_[static_cast<std::size_t>(neighbourIndex(dx, dy, dz))] =
+              volume.findSlot({index_.x + dx, index_.y + dy, index_.z + dz});
+  setPointers(volume);
 }
 
-void PaddedBits::fill(const Neighbourhood& nb, const std::vector<BlockBits>& bits) {
+void Neighbourhood::load(const TsdVolume& volume, std::uint32_t slot, const Slots& slots) {
+  index_ = volume.blockIndex(slot);
+  first_ = firstVoxel(index_);
+  slots_ = slots;
+  setPointers(volume);
+}
+
+void Neighbourhood::setPointers(const TsdVolume& volume) {
+  static const VoxelBlock kUnobservedBlock{};
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    const bool missing = slots_[i] == TsdVolume::kNoSlot;
+    blocks_[i] = missing ? &kUnobservedBlock : &volume.block(slots_[i]);
+    colors_[i] = missing ? nullptr : volume.color(slots_[i]);
+  }
+}
+
+void PaddedBits::fill(const Neighbourhood& nb, const std::vector<BlockBits>& bits,
+                      bool negative_only) {
+  static const BlockBits kNone{};
+  std::array<const BlockBits*, 27> b;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    const std::uint32_t s = nb.slot(static_cast<int>(i));
+    b[i] = s == TsdVolume::kNoSlot ? &kNone : &bits[s];
+  }
   for (int z = -1; z <= kBlockSide; ++z)
     for (int y = -1; y <= kBlockSide; ++y) {
       const int by = y >> kBlockShift, bz = z >> kBlockShift;
-      const int ly = y & (kBlockSide - 1), lz = z & (kBlockSide - 1);
-      const std::uint32_t lo = nb.slot(neighbourIndex(-1, by, bz));
-      const std::uint32_t mid = nb.slot(neighbourIndex(0, by, bz));
-      const std::uint32_t hi = nb.slot(neighbourIndex(1, by, bz));
-      for (const bool neg : {false, true}) {
-        const int row = ((rowOf(bits, lo, neg, ly, lz) >> 7) & 1) |
-                        (rowOf(bits, mid, neg, ly, lz) << 1) |
-                        ((rowOf(bits, hi, neg, ly, lz) & 1) << 9);
-        (neg ? negative
-             : observed)[static_cast<std::size_t>(z + 1)][static_cast<std::size_t>(y + 1)] =
-            static_cast<std::uint16_t>(row);
-      }
+      const auto lz = static_cast<std::size_t>(z & (kBlockSide - 1));
+      const int shift = kBlockSide * (y & (kBlockSide - 1));
+      const BlockBits& lo = *b[static_cast<std::size_t>(neighbourIndex(-1, by, bz))];
+      const BlockBits& mid = *b[static_cast<std::size_t>(neighbourIndex(0, by, bz))];
+      const BlockBits& hi = *b[static_cast<std::size_t>(neighbourIndex(1, by, bz))];
+      // Bit 7 of the -x row, the whole row, bit 0 of the +x row.
+      auto row = [&](const std::array<std::uint64_t, kBlockSide> BlockBits::*m) {
+        return static_cast<std::uint16_t>((((lo.*m)[lz] >> (shift + 7)) & 1) |
+                                          ((((mid.*m)[lz] >> shift) & 0xFF) << 1) |
+                                          ((((hi.*m)[lz] >> shift) & 1) << 9));
+      };
+      const auto zi = static_cast<std::size_t>(z + 1), yi = static_cast<std::size_t>(y + 1);
+      if (!negative_only) observed[zi][yi] = row(&BlockBits::observed);
+      negative[zi][yi] = row(&BlockBits::negative);
     }
 }
 
@@ -183,37 +217,6 @@ EdgeRanks::EdgeRanks(const EdgeBits& e) {
     before[k] = n;
     n += static_cast<std::uint32_t>(std::popcount(e.bits[k]));
   }
-}
-
-EdgeVertex edgeVertex(const Neighbourhood& nb, int x, int y, int z, int axis, float voxel_size) {
-  const int dx = axis == 0, dy = axis == 1, dz = axis == 2;
-  const float ta = nb.voxel(x, y, z).tsd();
-  const float tb = nb.voxel(x + dx, y + dy, z + dz).tsd();
-  // The signs differ, so ta - tb is not zero; t is in [0, 1).
-  const float t = ta / (ta - tb);
-  EdgeVertex v;
-  const VoxelIndex& f = nb.first();
-  v.position = Eigen::Vector3f(static_cast<float>(f.x + x) + t * static_cast<float>(dx),
-                               static_cast<float>(f.y + y) + t * static_cast<float>(dy),
-                               static_cast<float>(f.z + z) + t * static_cast<float>(dz)) *
-               voxel_size;
-  const Eigen::Vector3f ga = gradientAt(nb, x, y, z, ta);
-  const Eigen::Vector3f gb = gradientAt(nb, x + dx, y + dy, z + dz, tb);
-  const Eigen::Vector3f g = ga + t * (gb - ga);
-  const float norm = g.norm();
-  if (norm > 1e-12f && std::isfinite(norm)) {
-    v.normal = g / norm;
-  } else {
-    // A flat gradient (possible only at a truncation plateau): the edge direction towards +tsd.
-    v.normal = Eigen::Vector3f::Unit(axis) * (tb > ta ? 1.0f : -1.0f);
-  }
-  if (const auto* ca = nb.color(x, y, z)) {
-    const auto* cb = nb.color(x + dx, y + dy, z + dz);
-    for (std::size_t k = 0; k < 3; ++k)
-      v.color[k] = static_cast<std::uint8_t>(
-          std::lround(static_cast<float>((*ca)[k]) + t * static_cast<float>((*cb)[k] - (*ca)[k])));
-  }
-  return v;
 }
 
 }  // namespace sw::mc

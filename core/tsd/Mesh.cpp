@@ -27,6 +27,8 @@ namespace {
 struct BlockPlan {
   mc::EdgeBits edges;  // crossing edges owned by the block that the mesh uses
   mc::EdgeRanks ranks;
+  mc::Neighbourhood::Slots neighbours;
+  std::array<std::uint64_t, kBlockSide> cells{};  // surface cells (mc::surfaceCells)
   std::uint32_t vertex_count = 0;
   std::uint32_t triangle_count = 0;
 };
@@ -82,13 +84,11 @@ TriangleMesh extractMesh(const TsdVolume& volume, Progress& progress) {
   const auto& table = mc::caseTable();
   ProgressCounter counter(progress, "extracting mesh", 3 * n);
 
-  std::vector<mc::BlockBits> bits;
-  {
-    bits = mc::computeBlockBits(volume);
-    counter.add(n);
-  }
+  const std::vector<mc::BlockBits> bits = mc::computeBlockBits(volume);
+  counter.add(n);
 
-  std::vector<BlockPlan> plans(n);
+  std::vector<BlockPlan> plans;
+  mc::resizeForOutput(plans, n);
   mc::forEachBlock(n, progress, counter, [&](std::uint32_t slot) {
     mc::Neighbourhood nb;
     if (!nb.loadForward(volume, slot, bits)) return;
@@ -96,12 +96,13 @@ TriangleMesh extractMesh(const TsdVolume& volume, Progress& progress) {
     mc::PaddedBits padded;
     padded.fill(nb, bits);
     BlockPlan& plan = plans[slot];
+    plan.neighbours = nb.slots();
     plan.edges = mc::crossingEdges(padded, true);
     plan.ranks = mc::EdgeRanks(plan.edges);
     plan.vertex_count = plan.edges.count();
-    const auto cells = mc::surfaceCells(padded);
+    plan.cells = mc::surfaceCells(padded);
     for (int z = 0; z < kBlockSide; ++z)
-      for (std::uint64_t m = cells[static_cast<std::size_t>(z)]; m != 0; m &= m - 1) {
+      for (std::uint64_t m = plan.cells[static_cast<std::size_t>(z)]; m != 0; m &= m - 1) {
         const int i = std::countr_zero(m);
         plan.triangle_count +=
             table[static_cast<std::size_t>(mc::cellCase(padded, i & 7, i >> 3, z))].count;
@@ -113,35 +114,41 @@ TriangleMesh extractMesh(const TsdVolume& volume, Progress& progress) {
   const std::vector<std::uint32_t> first_triangle =
       prefixSum(plans, &BlockPlan::triangle_count, "triangles");
   const bool with_color = volume.color(0) != nullptr;
-  mesh.vertices.resize(first_vertex.back());
-  mesh.normals.resize(first_vertex.back());
-  if (with_color) mesh.colors.resize(first_vertex.back());
-  mesh.triangles.resize(first_triangle.back());
+  mc::resizeForOutput(mesh.vertices, first_vertex.back());
+  mc::resizeForOutput(mesh.normals, first_vertex.back());
+  if (with_color) mc::resizeForOutput(mesh.colors, first_vertex.back());
+  mc::resizeForOutput(mesh.triangles, first_triangle.back());
 
   const float voxel_size = volume.voxelSize();
   mc::forEachBlock(n, progress, counter, [&](std::uint32_t slot) {
     const BlockPlan& plan = plans[slot];
     if (plan.vertex_count == 0 && plan.triangle_count == 0) return;
     mc::Neighbourhood nb;
-    nb.loadForward(volume, slot, bits);
-    nb.loadRest(volume);
+    nb.load(volume, slot, plan.neighbours);
 
-    std::size_t v = first_vertex[slot];
-    mc::forEachEdge(plan.edges, [&](int axis, int x, int y, int z) {
-      const mc::EdgeVertex ev = mc::edgeVertex(nb, x, y, z, axis, voxel_size);
-      mesh.vertices[v] = ev.position;
-      mesh.normals[v] = ev.normal;
-      if (with_color) mesh.colors[v] = ev.color;
-      ++v;
-    });
+    // Global index of each vertex on an edge the block owns: entry (z * 8 + y) * 8 + x, axis.
+    // Only entries of the block's crossing edges are written, and only those are read.
+    std::array<std::array<std::uint32_t, 3>, kBlockVoxels> own;
+    std::uint32_t v = first_vertex[slot];
+    mc::forEachEdgeVertex(nb, plan.edges, voxel_size,
+                          [&](int axis, int x, int y, int z, const mc::EdgeVertex& ev) {
+                            mesh.vertices[v] = ev.position;
+                            mesh.normals[v] = ev.normal;
+                            if (with_color) mesh.colors[v] = ev.color;
+                            own[static_cast<std::size_t>(x + kBlockSide * (y + kBlockSide * z))]
+                               [static_cast<std::size_t>(axis)] = v++;
+                          });
 
     mc::PaddedBits padded;
-    padded.fill(nb, bits);
-    const auto cells = mc::surfaceCells(padded);
-    // The global index of the vertex on a cell's edge, from the owner block's masks.
+    padded.fill(nb, bits, true);
+    // The global index of the vertex on a cell's edge: from `own`, or for an edge starting in a
+    // +x/+y/+z neighbour from that block's masks.
     auto vertexOf = [&](int x, int y, int z, int e) {
       const CellEdge& ce = kCellEdges[static_cast<std::size_t>(e)];
       const int sx = x + ce.dx, sy = y + ce.dy, sz = z + ce.dz;
+      if ((sx | sy | sz) < kBlockSide)
+        return own[static_cast<std::size_t>(sx + kBlockSide * (sy + kBlockSide * sz))]
+                  [static_cast<std::size_t>(ce.axis)];
       const std::uint32_t owner =
           nb.slot(mc::neighbourIndex(sx >> kBlockShift, sy >> kBlockShift, sz >> kBlockShift));
       const BlockPlan& op = plans[owner];
@@ -154,7 +161,7 @@ TriangleMesh extractMesh(const TsdVolume& volume, Progress& progress) {
     };
     std::size_t t = first_triangle[slot];
     for (int z = 0; z < kBlockSide; ++z)
-      for (std::uint64_t m = cells[static_cast<std::size_t>(z)]; m != 0; m &= m - 1) {
+      for (std::uint64_t m = plan.cells[static_cast<std::size_t>(z)]; m != 0; m &= m - 1) {
         const int i = std::countr_zero(m), x = i & 7, y = i >> 3;
         const mc::CaseTriangles& c = table[static_cast<std::size_t>(mc::cellCase(padded, x, y, z))];
         for (std::size_t j = 0; j < c.count; ++j)

@@ -34,7 +34,12 @@ Bounds3d bounds(const TriangleMesh& mesh);
 // Marching cubes on the voxel-centre lattice (case table: MarchingCubes.h). A cell yields
 // triangles only when all eight of its corners were observed. Vertices on an edge are shared by
 // every cell around it, also across block borders, so the mesh has no cracks; a vertex lies on
-// the edge where the linearly interpolated tsd is zero. `origin` is the volume's origin.
+// the edge where the linearly interpolated tsd is zero. Its normal is the tsd gradient there
+// (along the edge the slope of the interpolated tsd, across it the central differences at the
+// two voxels, interpolated alike), colour is interpolated the same way. `origin` is the volume's
+// origin. A voxel with tsd exactly 0 counts as free space, so a vertex can sit on a voxel and a
+// triangle can have zero area; triangles still share their edges by index, so the connectivity
+// is the same as anywhere else.
 //
 // Runs in parallel over blocks with TBB (in the caller's task arena). The output is the same
 // for any number of threads: vertices come block by block in slot order, and within a block in

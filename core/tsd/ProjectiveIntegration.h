@@ -43,8 +43,8 @@ void forEachBlockOnSegment(const Eigen::Vector3f& a, const Eigen::Vector3f& b, f
   const float shift = 0.5f / kBlockSide;
   const Eigen::Vector3f ua = a * scale + Eigen::Vector3f::Constant(shift);
   const Eigen::Vector3f ub = b * scale + Eigen::Vector3f::Constant(shift);
-  Eigen::Vector3i cell = ua.array().floor().cast<int>();
-  const Eigen::Vector3i last = ub.array().floor().cast<int>();
+  Eigen::Vector3i cell(floorToInt(ua.x()), floorToInt(ua.y()), floorToInt(ua.z()));
+  const Eigen::Vector3i last(floorToInt(ub.x()), floorToInt(ub.y()), floorToInt(ub.z()));
   const Eigen::Vector3f d = ub - ua;
   Eigen::Vector3i step;
   Eigen::Vector3f t_max, t_delta;
@@ -119,10 +119,13 @@ inline std::vector<std::uint32_t> allocateBands(TsdVolume& volume, const Pose& T
   return slots;
 }
 
+// The running average in quantised units, rounded to nearest without a libm call.
 inline void updateVoxel(Voxel& v, float tsd, int max_weight) {
   const int w = v.weight;
-  const float avg = (v.tsd() * static_cast<float>(w) + tsd) / static_cast<float>(w + 1);
-  v.tsd_q = static_cast<std::int16_t>(std::lround(std::clamp(avg, -1.0f, 1.0f) * Voxel::kScale));
+  const float avg_q = (static_cast<float>(v.tsd_q) * static_cast<float>(w) + tsd * Voxel::kScale) /
+                      static_cast<float>(w + 1);
+  const float clamped = std::clamp(avg_q, -Voxel::kScale, Voxel::kScale);
+  v.tsd_q = static_cast<std::int16_t>(clamped + (clamped >= 0 ? 0.5f : -0.5f));
   v.weight = static_cast<std::uint16_t>(std::min(w + 1, max_weight));
 }
 

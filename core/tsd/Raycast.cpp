@@ -11,9 +11,10 @@
 namespace sw {
 namespace {
 
-// A dense table of block slots over the box the rays can reach, so that skipping empty space
-// costs an array read per block instead of a hash probe. Built per raycast from the volume's
-// block list; falls back to the hash table outside the box or when the box would be huge.
+// An occupancy bitmap of the blocks in the box the rays can reach, so that skipping empty space
+// costs a read from a few kilobytes that stay in cache instead of a hash probe; occupied blocks
+// are then found in the hash table. Built per raycast from the volume's block list; outside the
+// box, or when the box would be huge, the hash table answers alone.
 class BlockGrid {
  public:
   BlockGrid(const TsdVolume& volume, const Eigen::Vector3f& lo_volume,
@@ -21,18 +22,28 @@ class BlockGrid {
       : volume_(volume) {
     const float scale = 1.0f / (volume.voxelSize() * kBlockSide);
     const float shift = 0.5f / kBlockSide;
-    const Eigen::Vector3f lo = lo_volume * scale + Eigen::Vector3f::Constant(shift);
-    const Eigen::Vector3f hi = hi_volume * scale + Eigen::Vector3f::Constant(shift);
+    Eigen::Vector3f lo = lo_volume * scale + Eigen::Vector3f::Constant(shift);
+    Eigen::Vector3f hi = hi_volume * scale + Eigen::Vector3f::Constant(shift);
     if (!lo.allFinite() || !hi.allFinite()) return;
+    // Only the part of the box where blocks exist.
+    Eigen::Vector3i b_lo = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());
+    Eigen::Vector3i b_hi = Eigen::Vector3i::Constant(std::numeric_limits<int>::min());
+    for (const BlockIndex& b : volume.blockIndices()) {
+      const Eigen::Vector3i c(b.x, b.y, b.z);
+      b_lo = b_lo.cwiseMin(c);
+      b_hi = b_hi.cwiseMax(c);
+    }
+    lo = lo.cwiseMax(b_lo.cast<float>());
+    hi = hi.cwiseMin(b_hi.cast<float>());
     const Eigen::Vector3f size = hi - lo;
-    if ((size.array() > 4096).any() || size.prod() > 16e6f) return;
-    lo_ = lo.array().floor().cast<int>();
-    n_ = (hi.array().floor().cast<int>() - lo_.array() + 1).matrix();
-    cells_.assign(static_cast<std::size_t>(n_.prod()), TsdVolume::kNoSlot);
-    const auto blocks = volume.blockIndices();
-    for (std::uint32_t s = 0; s < blocks.size(); ++s) {
-      const std::ptrdiff_t c = cellOf(blocks[s]);
-      if (c >= 0) cells_[static_cast<std::size_t>(c)] = s;
+    if ((size.array() < 0).any() || (size.array() > 4096).any() || size.prod() > 256e6f) return;
+    lo_ = Eigen::Vector3i(floorToInt(lo.x()), floorToInt(lo.y()), floorToInt(lo.z()));
+    n_ = Eigen::Vector3i(floorToInt(hi.x()), floorToInt(hi.y()), floorToInt(hi.z())) - lo_ +
+         Eigen::Vector3i::Ones();
+    bits_.assign((static_cast<std::size_t>(n_.prod()) + 63) / 64, 0);
+    for (const BlockIndex& b : volume.blockIndices()) {
+      const std::ptrdiff_t c = cellOf(b);
+      if (c >= 0) bits_[static_cast<std::size_t>(c) >> 6] |= std::uint64_t{1} << (c & 63);
     }
     dense_ = true;
   }
@@ -40,7 +51,13 @@ class BlockGrid {
   std::uint32_t slot(const BlockIndex& b) const {
     if (dense_) {
       const std::ptrdiff_t c = cellOf(b);
-      if (c >= 0) return cells_[static_cast<std::size_t>(c)];
+      if (c >= 0) {
+        if ((bits_[static_cast<std::size_t>(c) >> 6] >> (c & 63) & 1) == 0)
+          return TsdVolume::kNoSlot;
+        return volume_.findSlot(b);
+      }
+      // Outside the box of existing blocks there is nothing.
+      return TsdVolume::kNoSlot;
     }
     return volume_.findSlot(b);
   }
@@ -54,23 +71,21 @@ class BlockGrid {
 
   const TsdVolume& volume_;
   Eigen::Vector3i lo_ = Eigen::Vector3i::Zero(), n_ = Eigen::Vector3i::Zero();
-  std::vector<std::uint32_t> cells_;
+  std::vector<std::uint64_t> bits_;
   bool dense_ = false;
 };
 
 struct Marcher {
   const TsdVolume& volume;
   const BlockGrid& grid;
-  float voxel, trunc, block_scale, block_shift;
+  float voxel, inv_voxel, trunc, block_scale, block_shift;
 
-  // The nearest voxel at p (volume frame); its weight is 0 where unobserved. `block_exit` is
-  // set to the ray parameter where the ray leaves a missing block.
+  // The nearest voxel at p (volume frame), or nullptr where its block does not exist.
   const Voxel* nearest(const Eigen::Vector3f& p, std::uint32_t* slot_cache,
                        BlockIndex* block_cache) const {
-    const Eigen::Vector3f q = p / voxel;
-    const VoxelIndex v{static_cast<std::int32_t>(std::floor(q.x() + 0.5f)),
-                       static_cast<std::int32_t>(std::floor(q.y() + 0.5f)),
-                       static_cast<std::int32_t>(std::floor(q.z() + 0.5f))};
+    const Eigen::Vector3f q = p * inv_voxel;
+    const VoxelIndex v{floorToInt(q.x() + 0.5f), floorToInt(q.y() + 0.5f),
+                       floorToInt(q.z() + 0.5f)};
     const BlockIndex b = blockOf(v);
     if (!(b == *block_cache)) {
       *block_cache = b;
@@ -80,16 +95,17 @@ struct Marcher {
     return &volume.block(*slot_cache)[static_cast<std::size_t>(offsetInBlock(v))];
   }
 
-  // Ray parameter at which the ray o + t d leaves the block cell containing o + t d.
-  float blockExit(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float t) const {
+  // Ray parameter at which the ray o + t d leaves the block cell containing o + t d;
+  // `inv_du` is 1 / (d * block_scale), computed once per ray.
+  float blockExit(const Eigen::Vector3f& o, const Eigen::Vector3f& d, const Eigen::Vector3f& inv_du,
+                  float t) const {
     const Eigen::Vector3f u = (o + t * d) * block_scale + Eigen::Vector3f::Constant(block_shift);
-    const Eigen::Vector3f du = d * block_scale;
     float exit = std::numeric_limits<float>::infinity();
     for (int i = 0; i < 3; ++i) {
-      if (du[i] == 0) continue;
-      const float cell = std::floor(u[i]);
-      const float bound = du[i] > 0 ? cell + 1 : cell;
-      exit = std::min(exit, (bound - u[i]) / du[i]);
+      if (!std::isfinite(inv_du[i])) continue;
+      const auto cell = static_cast<float>(floorToInt(u[i]));
+      const float bound = inv_du[i] > 0 ? cell + 1 : cell;
+      exit = std::min(exit, (bound - u[i]) * inv_du[i]);
     }
     return t + exit;
   }
@@ -98,12 +114,13 @@ struct Marcher {
   float march(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float t0, float t1) const {
     std::uint32_t slot = TsdVolume::kNoSlot;
     BlockIndex block{std::numeric_limits<std::int32_t>::min(), 0, 0};
+    const Eigen::Vector3f inv_du = (d * block_scale).cwiseInverse();
     float t = t0, t_prev = 0, tsd_prev = 0;
     bool have_prev = false;
     while (t <= t1) {
       const Voxel* v = nearest(o + t * d, &slot, &block);
       if (v == nullptr) {
-        t = blockExit(o, d, t) + 1e-4f;
+        t = blockExit(o, d, inv_du, t) + 1e-4f;
         have_prev = false;
         continue;
       }
@@ -191,8 +208,13 @@ RaycastResult raycast(const TsdVolume& volume, const Pose& T_world_sensor, const
   hi.array() += max_range;
   const BlockGrid grid(volume, lo, hi);
   const float voxel = volume.voxelSize();
-  const Marcher marcher{
-      volume, grid, voxel, volume.truncation(), 1.0f / (voxel * kBlockSide), 0.5f / kBlockSide};
+  const Marcher marcher{volume,
+                        grid,
+                        voxel,
+                        1.0f / voxel,
+                        volume.truncation(),
+                        1.0f / (voxel * kBlockSide),
+                        0.5f / kBlockSide};
 
   std::vector<std::uint8_t>& hit = result.hit;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256),

@@ -17,7 +17,8 @@ SurfacePoints extractSurfacePoints(const TsdVolume& volume, Progress& progress) 
   const std::vector<mc::BlockBits> bits = mc::computeBlockBits(volume);
   counter.add(n);
 
-  std::vector<mc::EdgeBits> edges(n);
+  std::vector<mc::EdgeBits> edges;
+  mc::resizeForOutput(edges, n);
   mc::forEachBlock(n, progress, counter, [&](std::uint32_t slot) {
     mc::Neighbourhood nb;
     if (!nb.loadForward(volume, slot, bits)) return;
@@ -29,22 +30,22 @@ SurfacePoints extractSurfacePoints(const TsdVolume& volume, Progress& progress) 
   std::vector<std::size_t> first(n + 1);
   for (std::size_t s = 0; s < n; ++s)
     first[s + 1] = first[s] + edges[s].count();
-  out.points.resize(first.back());
-  out.normals.resize(first.back());
+  mc::resizeForOutput(out.points, first.back());
+  mc::resizeForOutput(out.normals, first.back());
 
   const float voxel_size = volume.voxelSize();
   mc::forEachBlock(n, progress, counter, [&](std::uint32_t slot) {
     if (first[slot + 1] == first[slot]) return;
     mc::Neighbourhood nb;
     nb.loadForward(volume, slot, bits);
-    nb.loadRest(volume);
+    nb.loadRest(volume);  // the gradient looks one voxel behind the block too
     std::size_t i = first[slot];
-    mc::forEachEdge(edges[slot], [&](int axis, int x, int y, int z) {
-      const mc::EdgeVertex v = mc::edgeVertex(nb, x, y, z, axis, voxel_size);
-      out.points[i] = v.position;
-      out.normals[i] = v.normal;
-      ++i;
-    });
+    mc::forEachEdgeVertex(nb, edges[slot], voxel_size,
+                          [&](int, int, int, int, const mc::EdgeVertex& v) {
+                            out.points[i] = v.position;
+                            out.normals[i] = v.normal;
+                            ++i;
+                          });
   });
   return out;
 }

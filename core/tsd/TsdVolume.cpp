@@ -36,6 +36,7 @@ TsdVolume::TsdVolume(const VolumeConfig& config, const Eigen::Vector3d& origin_h
     : config_(config) {
   config_.validate();
   voxel_size_ = static_cast<float>(config_.voxel_size_m);
+  inv_voxel_size_ = 1.0f / voxel_size_;
   truncation_ = static_cast<float>(config_.truncation_m);
   if (!origin_hint.allFinite()) throw std::invalid_argument("volume origin is not finite");
   origin_ = (origin_hint / config_.voxel_size_m).array().round().matrix() * config_.voxel_size_m;
@@ -70,10 +71,8 @@ Pose TsdVolume::T_volume_world() const {
 }
 
 VoxelIndex TsdVolume::nearestVoxel(const Eigen::Vector3f& p_volume) const {
-  const Eigen::Vector3f q = p_volume / voxel_size_;
-  return {static_cast<std::int32_t>(std::lround(q.x())),
-          static_cast<std::int32_t>(std::lround(q.y())),
-          static_cast<std::int32_t>(std::lround(q.z()))};
+  const Eigen::Vector3f q = p_volume * inv_voxel_size_;
+  return {floorToInt(q.x() + 0.5f), floorToInt(q.y() + 0.5f), floorToInt(q.z() + 0.5f)};
 }
 
 std::size_t TsdVolume::probeStart(std::uint64_t key) const {
@@ -190,11 +189,11 @@ std::optional<float> TsdVolume::interpolate(const Eigen::Vector3f& p_volume) con
 
 std::optional<float> TsdVolume::interpolate(const Eigen::Vector3f& p_volume,
                                             Eigen::Vector3f* gradient) const {
-  const Eigen::Vector3f q = p_volume / voxel_size_;
-  const Eigen::Vector3f f = q.array().floor();
-  const VoxelIndex base{static_cast<std::int32_t>(f.x()), static_cast<std::int32_t>(f.y()),
-                        static_cast<std::int32_t>(f.z())};
-  const Eigen::Vector3f t = q - f;
+  const Eigen::Vector3f q = p_volume * inv_voxel_size_;
+  const VoxelIndex base{floorToInt(q.x()), floorToInt(q.y()), floorToInt(q.z())};
+  const Eigen::Vector3f t =
+      q - Eigen::Vector3f(static_cast<float>(base.x), static_cast<float>(base.y),
+                          static_cast<float>(base.z));
   float c[8];
   // All eight corners usually sit in one block; look the block up once in that case.
   constexpr int mask = kBlockSide - 1;
@@ -222,7 +221,7 @@ std::optional<float> TsdVolume::interpolate(const Eigen::Vector3f& p_volume,
     const float gx = dx0 * z0 + dx1 * t.z();
     const float gy = ((c10 - c00) * z0 + (c11 - c01) * t.z());
     const float gz = c1 - c0;
-    *gradient = Eigen::Vector3f(gx, gy, gz) / voxel_size_;
+    *gradient = Eigen::Vector3f(gx, gy, gz) * inv_voxel_size_;
   }
   return c0 * z0 + c1 * t.z();
 }

@@ -158,6 +158,7 @@ class TsdVolume {
 
   VolumeConfig config_;
   float voxel_size_ = 0;
+  float inv_voxel_size_ = 0;
   float truncation_ = 0;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   std::vector<BlockIndex> keys_;

@@ -23,6 +23,13 @@ struct BlockIndex {
   friend bool operator==(const BlockIndex&, const BlockIndex&) = default;
 };
 
+// floor() as an int without a libm call (the x86-64 baseline has no SSE4.1 round instruction,
+// and std::floor is a function call in the hot loops). Valid for |x| < 2^31.
+inline std::int32_t floorToInt(float x) {
+  const auto i = static_cast<std::int32_t>(x);
+  return i - (static_cast<float>(i) > x ? 1 : 0);
+}
+
 // Arithmetic shifts floor towards minus infinity, so negative indices fall into the right block.
 inline BlockIndex blockOf(const VoxelIndex& v) {
   return {v.x >> kBlockShift, v.y >> kBlockShift, v.z >> kBlockShift};

@@ -387,6 +387,15 @@ Accuracy accuracy(const std::vector<Eigen::Vector3f>& points,
   return a;
 }
 
+// The figures go into the test report (--gtest_output=xml) as properties.
+void record(const Accuracy& a, const std::string& suffix = "") {
+  ::testing::Test::RecordProperty("mean_abs_distance_voxels" + suffix,
+                                  std::to_string(a.mean_voxels));
+  ::testing::Test::RecordProperty("max_abs_distance_voxels" + suffix, std::to_string(a.max_voxels));
+  ::testing::Test::RecordProperty("mean_normal_dot" + suffix, std::to_string(a.mean_normal_dot));
+  ::testing::Test::RecordProperty("min_normal_dot" + suffix, std::to_string(a.min_normal_dot));
+}
+
 // Geometric normals of the triangles against the analytic gradient at their centroids: the
 // fraction facing free space, among triangles with a non-negligible area.
 template <typename Shape>
@@ -502,6 +511,7 @@ TEST_P(SphereMesh, VerticesLieOnTheSphereAndTheSurfaceIsClosed) {
   EXPECT_NEAR(surfaceArea(mesh), area, 0.02 * area);
 
   const Accuracy a = accuracy(mesh.vertices, mesh.normals, mesh.origin, sphere, voxel);
+  record(a);
   EXPECT_LT(a.mean_voxels, 0.05);
   EXPECT_LT(a.max_voxels, 0.5);
   EXPECT_GT(a.mean_normal_dot, 0.99);
@@ -525,7 +535,12 @@ TEST_P(SphereMesh, VerticesLieOnTheSphereAndTheSurfaceIsClosed) {
 
 INSTANTIATE_TEST_SUITE_P(VoxelSizes, SphereMesh,
                          ::testing::Values(SphereCase{0.02, 0.45}, SphereCase{0.05, 0.8},
-                                           SphereCase{0.013, 0.17}));
+                                           SphereCase{0.013, 0.17}),
+                         [](const ::testing::TestParamInfo<SphereCase>& p) {
+                           return "voxel" + std::to_string(std::lround(p.param.voxel * 1000)) +
+                                  "mm_radius" + std::to_string(std::lround(p.param.radius * 1000)) +
+                                  "mm";
+                         });
 
 TEST(ExtractMesh, ShaftWallFromInsideIsAnOpenTubeFacingTheAxis) {
   for (const double voxel : {0.02, 0.04}) {
@@ -536,6 +551,7 @@ TEST(ExtractMesh, ShaftWallFromInsideIsAnOpenTubeFacingTheAxis) {
     ASSERT_GT(mesh.triangles.size(), 1000u);
 
     const Accuracy a = accuracy(mesh.vertices, mesh.normals, mesh.origin, wall, voxel);
+    record(a, "_" + std::to_string(static_cast<int>(voxel * 1000)) + "mm");
     EXPECT_LT(a.mean_voxels, 0.05);
     EXPECT_LT(a.max_voxels, 0.5);
     EXPECT_GT(a.mean_normal_dot, 0.99);
@@ -829,6 +845,7 @@ TEST(ExtractSurfacePoints, EveryCrossingLiesOnTheSurface) {
   EXPECT_EQ(sp.points.size(), extractMesh(volume).vertices.size());
 
   const Accuracy a = accuracy(sp.points, sp.normals, sp.origin, sphere, voxel);
+  record(a);
   EXPECT_LT(a.mean_voxels, 0.05);
   EXPECT_LT(a.max_voxels, 0.5);
   EXPECT_GT(a.mean_normal_dot, 0.99);
@@ -845,8 +862,10 @@ TEST(ExtractSurfacePoints, NeedNoCompleteCell) {
   const SurfacePoints sp = extractSurfacePoints(volume);
   const std::size_t expected = countCrossings(volume);
   EXPECT_EQ(sp.points.size(), expected);
-  const std::size_t mesh_vertices = extractMesh(volume).vertices.size();
-  EXPECT_LT(mesh_vertices, expected * 9 / 10);
+  const TriangleMesh mesh = extractMesh(volume);
+  EXPECT_LT(mesh.vertices.size(), expected * 9 / 10);
+  // The mesh keeps only the crossings its complete cells use.
+  EXPECT_EQ(topology(mesh).unused_vertices, 0u);
   const Accuracy a = accuracy(sp.points, sp.normals, sp.origin, sphere, voxel);
   EXPECT_LT(a.mean_voxels, 0.05);
   EXPECT_LT(a.max_voxels, 0.5);
