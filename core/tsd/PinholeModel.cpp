@@ -63,11 +63,57 @@ PointCloud PinholeModel::points(int stride) const {
   return cloud;
 }
 
+// The points whose bands decide which blocks a depth image touches. Neighbouring pixels' bands
+// cross the same blocks, so a cell of kCell x kCell pixels is represented by its four corner
+// rays and its centre ray, each at the cell's nearest and farthest depth, when the cell's
+// footprint is below half a block and its depths span less than the free-space band (so the two
+// bands of each ray overlap). Other cells (far, or with a depth edge) contribute every pixel.
+std::vector<Eigen::Vector3f> PinholeModel::allocationSamples(const TsdVolume& volume) const {
+  constexpr int kCell = 8;
+  const double half_block = 0.5 * kBlockSide * volume.config().voxel_size_m;
+  const double band = volume.config().free_space_m;
+  std::vector<Eigen::Vector3f> samples;
+  auto point = [&](double u, double v, double z) {
+    return Eigen::Vector3f(static_cast<float>((u - k_.cx) / k_.fx * z),
+                           static_cast<float>((v - k_.cy) / k_.fy * z), static_cast<float>(z));
+  };
+  for (int v0 = 0; v0 < k_.height; v0 += kCell) {
+    for (int u0 = 0; u0 < k_.width; u0 += kCell) {
+      const int u1 = std::min(u0 + kCell, k_.width) - 1, v1 = std::min(v0 + kCell, k_.height) - 1;
+      float d_min = INFINITY, d_max = 0;
+      for (int v = v0; v <= v1; ++v)
+        for (int u = u0; u <= u1; ++u) {
+          const float d = depth_[static_cast<std::size_t>(v) * static_cast<std::size_t>(k_.width) +
+                                 static_cast<std::size_t>(u)];
+          if (!(d > 0)) continue;
+          d_min = std::min(d_min, d);
+          d_max = std::max(d_max, d);
+        }
+      if (d_max == 0) continue;
+      const double footprint = kCell * static_cast<double>(d_max) / std::min(k_.fx, k_.fy);
+      if (footprint <= half_block && static_cast<double>(d_max - d_min) <= band) {
+        for (const double z : {static_cast<double>(d_min), static_cast<double>(d_max)}) {
+          samples.push_back(point(u0 - 0.5, v0 - 0.5, z));
+          samples.push_back(point(u1 + 0.5, v0 - 0.5, z));
+          samples.push_back(point(u0 - 0.5, v1 + 0.5, z));
+          samples.push_back(point(u1 + 0.5, v1 + 0.5, z));
+          samples.push_back(point(0.5 * (u0 + u1), 0.5 * (v0 + v1), z));
+        }
+        continue;
+      }
+      for (int v = v0; v <= v1; ++v)
+        for (int u = u0; u <= u1; ++u) {
+          const float d = depth_[static_cast<std::size_t>(v) * static_cast<std::size_t>(k_.width) +
+                                 static_cast<std::size_t>(u)];
+          if (d > 0) samples.push_back(point(u, v, d));
+        }
+    }
+  }
+  return samples;
+}
+
 void PinholeModel::integrate(TsdVolume& volume, const Pose& T_world_sensor) const {
-  Tiff3DCamera camera;
-  camera.intrinsics = k_;
-  camera.depth_m = depth_;
-  const PointCloud samples_camera = pointsInCameraFrame(camera, 1);
+  const std::vector<Eigen::Vector3f> samples_camera = allocationSamples(volume);
   const PinholeProjector projector{depth_.data(),
                                    rgb_.empty() ? nullptr : rgb_.data(),
                                    k_.width,
@@ -76,8 +122,8 @@ void PinholeModel::integrate(TsdVolume& volume, const Pose& T_world_sensor) cons
                                    static_cast<float>(k_.fy),
                                    static_cast<float>(k_.cx),
                                    static_cast<float>(k_.cy)};
-  detail::integrateProjective(volume, T_world_sensor * T_sensor_camera_, projector,
-                              samples_camera.points, false);
+  detail::integrateProjective(volume, T_world_sensor * T_sensor_camera_, projector, samples_camera,
+                              false);
 }
 
 RaySet PinholeModel::rays(int stride) const {

@@ -69,7 +69,7 @@ class PointsModel final : public SensorModel {
   PointCloud points_;
   int n_ = 0;  // pixels along a cube face edge
   std::vector<CubeMapPixel> pixels_;
-  std::vector<Eigen::Vector3f> samples_;  // mean points of the measured pixels
+  std::vector<Eigen::Vector3f> samples_;          // mean points of the measured pixels
   std::vector<std::array<std::uint8_t, 3>> rgb_;  // per pixel when the points have colour
 };
 
@@ -89,6 +89,8 @@ class PinholeModel final : public SensorModel {
   const Pose& T_sensor_camera() const { return T_sensor_camera_; }
 
  private:
+  std::vector<Eigen::Vector3f> allocationSamples(const TsdVolume& volume) const;
+
   PinholeIntrinsics k_;
   std::vector<float> depth_;
   Pose T_sensor_camera_;
