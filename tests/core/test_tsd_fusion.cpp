@@ -294,5 +294,56 @@ TEST(Fusion, NoiseFreeMeshVerticesWithinAQuarterVoxel) {
   EXPECT_LT(s.mean_abs, 0.25 * 0.02);
 }
 
+// The raycaster alone, on a volume written from an analytic signed distance: a vertical
+// cylinder of radius 2.5 m seen from inside, truncated at 6 cm, rays from near the axis.
+TEST(Raycast, AnalyticCylinderIsHitWithinATenthOfAMillimetre) {
+  const VolumeConfig v = defaultVolume();
+  TsdVolume volume(v);
+  const double radius = 2.5;
+  for (int bz = -8; bz < 8; ++bz)
+    for (int by = -25; by < 25; ++by)
+      for (int bx = -25; bx < 25; ++bx) {
+        const BlockIndex b{bx, by, bz};
+        const Eigen::Vector3f c = volume.centre(firstVoxel(b)) + Eigen::Vector3f::Constant(0.07f);
+        if (std::abs(static_cast<double>(std::hypot(c.x(), c.y())) - radius) > 0.25) continue;
+        const std::uint32_t slot = volume.allocate(b);
+        for (int o = 0; o < kBlockVoxels; ++o) {
+          const Eigen::Vector3f p = volume.centre(voxelInBlock(b, o));
+          const double sd = radius - static_cast<double>(std::hypot(p.x(), p.y()));
+          if (sd < -v.truncation_m) continue;  // behind the band: never observed
+          Voxel& voxel = volume.block(slot)[static_cast<std::size_t>(o)];
+          voxel.tsd_q = static_cast<std::int16_t>(std::lround(
+              std::clamp(sd / v.truncation_m, -1.0, 1.0) * static_cast<double>(Voxel::kScale)));
+          voxel.weight = 5;
+        }
+      }
+  RaySet rays;
+  for (int i = 0; i < 2000; ++i) {
+    const double az = i * 0.0031, el = (i % 37 - 18) * 0.04;
+    rays.origins_sensor.emplace_back(0.1f, -0.05f, 0.0f);
+    rays.directions_sensor.push_back(
+        Eigen::Vector3d(std::cos(az) * std::cos(el), std::sin(az) * std::cos(el), std::sin(el))
+            .cast<float>());
+  }
+  rays.max_range_m = 5;
+  const RaycastResult r = raycast(volume, Pose::Identity(), rays);
+  std::vector<double> errors;
+  double normal_error = 0;
+  for (std::size_t k = 0; k < r.hit.size(); ++k) {
+    if (!r.hit[k]) continue;
+    const Eigen::Vector3d& p = r.points_world[k];
+    errors.push_back(std::hypot(p.x(), p.y()) - radius);
+    const Eigen::Vector3d inward = Eigen::Vector3d(-p.x(), -p.y(), 0).normalized();
+    normal_error = std::max(normal_error, 1.0 - inward.dot(r.normals_world[k].cast<double>()));
+  }
+  const ErrorStats s = test::errorStats(errors);
+  print("analytic cylinder", s);
+  // Rays steeper than the 2.56 m of blocks leave through the top or bottom without a hit.
+  EXPECT_GT(r.hits, 1200u);
+  EXPECT_LT(s.mean_abs, 1e-4);
+  EXPECT_LT(s.p95_abs, 1e-4);
+  EXPECT_LT(normal_error, 0.01);
+}
+
 }  // namespace
 }  // namespace sw
