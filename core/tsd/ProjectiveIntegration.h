@@ -39,10 +39,8 @@ namespace sw::detail {
 template <class Emit>
 void forEachBlockOnSegment(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float voxel_size,
                            Emit&& emit) {
-  const float scale = 1.0f / (voxel_size * kBlockSide);
-  const float shift = 0.5f / kBlockSide;
-  const Eigen::Vector3f ua = a * scale + Eigen::Vector3f::Constant(shift);
-  const Eigen::Vector3f ub = b * scale + Eigen::Vector3f::Constant(shift);
+  const BlockGridMap grid(voxel_size);
+  const Eigen::Vector3f ua = grid(a), ub = grid(b);
   Eigen::Vector3i cell(floorToInt(ua.x()), floorToInt(ua.y()), floorToInt(ua.z()));
   const Eigen::Vector3i last(floorToInt(ub.x()), floorToInt(ub.y()), floorToInt(ub.z()));
   const Eigen::Vector3f d = ub - ua;

@@ -20,10 +20,9 @@ class BlockGrid {
   BlockGrid(const TsdVolume& volume, const Eigen::Vector3f& lo_volume,
             const Eigen::Vector3f& hi_volume)
       : volume_(volume) {
-    const float scale = 1.0f / (volume.voxelSize() * kBlockSide);
-    const float shift = 0.5f / kBlockSide;
-    Eigen::Vector3f lo = lo_volume * scale + Eigen::Vector3f::Constant(shift);
-    Eigen::Vector3f hi = hi_volume * scale + Eigen::Vector3f::Constant(shift);
+    const BlockGridMap to_blocks(volume.voxelSize());
+    Eigen::Vector3f lo = to_blocks(lo_volume);
+    Eigen::Vector3f hi = to_blocks(hi_volume);
     if (!lo.allFinite() || !hi.allFinite()) return;
     // Only the part of the box where blocks exist.
     Eigen::Vector3i b_lo = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());
@@ -78,7 +77,8 @@ class BlockGrid {
 struct Marcher {
   const TsdVolume& volume;
   const BlockGrid& grid;
-  float voxel, inv_voxel, trunc, block_scale, block_shift;
+  float voxel, inv_voxel, trunc;
+  BlockGridMap to_blocks;
 
   // The nearest voxel at p (volume frame), or nullptr where its block does not exist.
   const Voxel* nearest(const Eigen::Vector3f& p, std::uint32_t* slot_cache,
@@ -96,10 +96,10 @@ struct Marcher {
   }
 
   // Ray parameter at which the ray o + t d leaves the block cell containing o + t d;
-  // `inv_du` is 1 / (d * block_scale), computed once per ray.
+  // `inv_du` is 1 / (d * to_blocks.scale), computed once per ray.
   float blockExit(const Eigen::Vector3f& o, const Eigen::Vector3f& d, const Eigen::Vector3f& inv_du,
                   float t) const {
-    const Eigen::Vector3f u = (o + t * d) * block_scale + Eigen::Vector3f::Constant(block_shift);
+    const Eigen::Vector3f u = to_blocks(o + t * d);
     float exit = std::numeric_limits<float>::infinity();
     for (int i = 0; i < 3; ++i) {
       if (!std::isfinite(inv_du[i])) continue;
@@ -114,7 +114,7 @@ struct Marcher {
   float march(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float t0, float t1) const {
     std::uint32_t slot = TsdVolume::kNoSlot;
     BlockIndex block{std::numeric_limits<std::int32_t>::min(), 0, 0};
-    const Eigen::Vector3f inv_du = (d * block_scale).cwiseInverse();
+    const Eigen::Vector3f inv_du = (d * to_blocks.scale).cwiseInverse();
     float t = t0, t_prev = 0, tsd_prev = 0;
     bool have_prev = false;
     while (t <= t1) {
@@ -208,13 +208,8 @@ RaycastResult raycast(const TsdVolume& volume, const Pose& T_world_sensor, const
   hi.array() += max_range;
   const BlockGrid grid(volume, lo, hi);
   const float voxel = volume.voxelSize();
-  const Marcher marcher{volume,
-                        grid,
-                        voxel,
-                        1.0f / voxel,
-                        volume.truncation(),
-                        1.0f / (voxel * kBlockSide),
-                        0.5f / kBlockSide};
+  const Marcher marcher{
+      volume, grid, voxel, 1.0f / voxel, volume.truncation(), BlockGridMap(voxel)};
 
   std::vector<std::uint8_t>& hit = result.hit;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256),

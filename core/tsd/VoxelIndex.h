@@ -51,6 +51,19 @@ inline VoxelIndex voxelInBlock(const BlockIndex& b, int offset) {
           f.z + offset / (kBlockSide * kBlockSide)};
 }
 
+// Continuous block-grid coordinates of a volume-frame point: floor(u) is the block of the voxel
+// whose centre is nearest to the point (voxel centres sit at integer multiples of the voxel size,
+// so a block spans [8b - 0.5, 8b + 7.5] voxels). One definition for allocation and raycasting.
+struct BlockGridMap {
+  float scale;  // blocks per metre
+  float shift;  // half a voxel, in blocks
+  explicit BlockGridMap(float voxel_size)
+      : scale(1.0f / (voxel_size * kBlockSide)), shift(0.5f / kBlockSide) {}
+  Eigen::Vector3f operator()(const Eigen::Vector3f& p_volume) const {
+    return p_volume * scale + Eigen::Vector3f::Constant(shift);
+  }
+};
+
 // Block indices are limited to +-2^20 per axis (about 160 km at 2 cm voxels) so that a block
 // index packs into 64 bits for hashing.
 inline constexpr std::int32_t kBlockIndexLimit = 1 << 20;
