@@ -31,6 +31,21 @@ struct RaySet {
   std::size_t size() const { return directions_sensor.size(); }
 };
 
+// A frame's measurements as rays through the measured points, in the sensor frame: point i is
+// rays.origins_sensor[i] + range_m[i] * rays.directions_sensor[i]. Raycasting these rays from a
+// pose estimate pairs every measurement with the model surface along its own line of sight
+// (projective association, used by the alignment).
+struct Measurements {
+  RaySet rays;
+  std::vector<float> range_m;
+  std::size_t size() const { return range_m.size(); }
+  Eigen::Vector3f point(std::size_t i) const {
+    return rays.origins_sensor[i] + range_m[i] * rays.directions_sensor[i];
+  }
+  // Appends the measurement of `point` seen from `origin`; skips non-finite or zero ranges.
+  void add(const Eigen::Vector3f& origin, const Eigen::Vector3f& point);
+};
+
 class SensorModel {
  public:
   virtual ~SensorModel() = default;
@@ -42,6 +57,8 @@ class SensorModel {
   // The rays this sensor casts. `stride` (>= 1) thins image-like sensors (every stride-th column
   // and row); point sensors cast one ray through every measured point.
   virtual RaySet rays(int stride = 1) const = 0;
+  // Every stride-th valid measurement (>= 1), in storage order, with the ray it was measured on.
+  virtual Measurements measurements(int stride = 1) const = 0;
 };
 
 // A point cloud in the sensor frame, measured from the sensor origin (a scanner or a lidar).
@@ -61,6 +78,7 @@ class PointsModel final : public SensorModel {
   const char* name() const override { return "points"; }
   void integrate(TsdVolume& volume, const Pose& T_world_sensor) const override;
   RaySet rays(int stride = 1) const override;
+  Measurements measurements(int stride = 1) const override;
 
   int faceResolution() const { return n_; }
   const PointCloud& points() const { return points_; }
@@ -82,6 +100,7 @@ class PinholeModel final : public SensorModel {
   const char* name() const override { return "pinhole"; }
   void integrate(TsdVolume& volume, const Pose& T_world_sensor) const override;
   RaySet rays(int stride = 1) const override;
+  Measurements measurements(int stride = 1) const override;
   // The measured points in the sensor frame (every stride-th pixel).
   PointCloud points(int stride = 1) const;
 
@@ -104,6 +123,7 @@ class RigModel final : public SensorModel {
   const char* name() const override { return "tiff3d"; }
   void integrate(TsdVolume& volume, const Pose& T_world_rig) const override;
   RaySet rays(int stride = 1) const override;
+  Measurements measurements(int stride = 1) const override;
   const std::vector<PinholeModel>& cameras() const { return cameras_; }
 
  private:
@@ -129,6 +149,7 @@ class CylindricalModel final : public SensorModel {
   const char* name() const override { return "cylindrical"; }
   void integrate(TsdVolume& volume, const Pose& T_world_sensor) const override;
   RaySet rays(int stride = 1) const override;
+  Measurements measurements(int stride = 1) const override;
 
   double sliceHeight() const { return slice_h_; }
   double beamWidth() const { return beam_w_; }
