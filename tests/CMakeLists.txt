@@ -7,7 +7,7 @@ set(SHAFTWATCH_REAL_DATA "${PROJECT_SOURCE_DIR}/../shared/data/real")
 # Unit tests of core: one executable, one ctest entry per test.
 file(GLOB core_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(shaftwatch_core_tests ${core_test_sources} support/TestSupport.cpp
-  support/ShaftScenes.cpp)
+  support/ShaftScenes.cpp support/AlignScenes.cpp)
 target_include_directories(shaftwatch_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # OpenCV decodes the PNGs the slice renderer writes and the real RGB-D depth images.
 target_link_libraries(shaftwatch_core_tests PRIVATE shaftwatch_core GTest::gtest GTest::gtest_main

@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -82,38 +83,67 @@ Frame frameOf(const std::vector<PlaneMatch>& matches, const Pose& T) {
   return f;
 }
 
-// Mean truncated squared distance of the points in the model, in units of the truncation:
-// 0 when every point lies on the surface, 1 when none is near an observed one.
-double fieldCost(const TsdVolume& model, const std::vector<Eigen::Vector3f>& points_sensor,
-                 const Pose& T_world_sensor) {
-  double sum = 0;
-  for (const Eigen::Vector3f& p : points_sensor) {
-    const Voxel v =
-        model.voxel(model.nearestVoxel(model.toVolume(T_world_sensor * p.cast<double>())));
+// Truncated squared distance of each point in the model, in units of the truncation: 0 on the
+// surface, 1 where no observed surface is near.
+void fieldCosts(const TsdVolume& model, const std::vector<Eigen::Vector3f>& points_sensor,
+                const Pose& T_world_sensor, std::vector<double>& out) {
+  out.resize(points_sensor.size());
+  for (std::size_t i = 0; i < points_sensor.size(); ++i) {
+    const Eigen::Vector3d x = T_world_sensor * points_sensor[i].cast<double>();
+    const Voxel v = model.voxel(model.nearestVoxel(model.toVolume(x)));
     const double d = v.observed() ? std::min(std::abs(static_cast<double>(v.tsd())), 1.0) : 1.0;
-    sum += d * d;
+    out[i] = d * d;
   }
-  return points_sensor.empty() ? 1.0 : sum / static_cast<double>(points_sensor.size());
 }
 
+// A candidate against a base pose, point by point: the mean cost and how many standard errors
+// of the paired differences it lies below the base (positive: the candidate fits better).
+struct Comparison {
+  double cost = 0;
+  double gain_sigmas = 0;
+};
+
+Comparison compare(const std::vector<double>& base, const std::vector<double>& candidate) {
+  double sum_c = 0, sum_d = 0, sum_dd = 0;
+  for (std::size_t i = 0; i < base.size(); ++i) {
+    const double d = base[i] - candidate[i];
+    sum_c += candidate[i];
+    sum_d += d;
+    sum_dd += d * d;
+  }
+  const auto n = static_cast<double>(std::max<std::size_t>(base.size(), 1));
+  const double mean = sum_d / n;
+  const double se = std::sqrt(std::max(sum_dd / n - mean * mean, 0.0) / n);
+  return {sum_c / n, se > 0 ? mean / se : 0.0};
+}
+
+struct SearchOutcome {
+  Pose T_world_sensor;
+  double moved_m = 0;
+  // Unit-displacement directions (delta space) searched, and whether the cost shows a minimum
+  // along each: a direction without one is not constrained by this frame.
+  Vector6d shift = Vector6d::Zero(), turn = Vector6d::Zero();
+  bool shift_constrained = true, turn_constrained = true;
+};
+
 // Grid search over a shift along and a turn about the least constrained translation of `data`
-// (the shaft axis), each step moving the points by the same distance. Returns the best pose, or
-// T itself when no candidate is clearly better.
-Pose searchWeakDirections(const TsdVolume& model, const Measurements& measurements,
-                          const NormalEquations& data, const Frame& frame, const Pose& T,
-                          const FrameAlignConfig& config, double* shift_m) {
-  *shift_m = 0;
+// (the shaft axis), each step moving the points by the same distance, scored by the points'
+// truncated distances in the model. The pose moves only to a candidate that is significantly
+// and clearly better than the start; a featureless stretch scores alike everywhere. Then the
+// cost at one and two steps either side of the chosen pose tells whether each direction is
+// constrained at all.
+SearchOutcome searchWeakDirections(const TsdVolume& model, const Measurements& measurements,
+                                   const NormalEquations& data, const Frame& frame, const Pose& T,
+                                   const FrameAlignConfig& config) {
+  SearchOutcome out;
+  out.T_world_sensor = T;
   const Measurements sample = thinned(measurements, config.search_points);
   std::vector<Eigen::Vector3f> points(sample.size());
   for (std::size_t i = 0; i < sample.size(); ++i)
     points[i] = sample.point(i);
-  // The least constrained translation is the shaft axis (wall normals are perpendicular to it);
-  // the directions searched are a shift along it and a turn about it through the pivot.
+  // Wall normals are perpendicular to the shaft axis, so it is the least constrained translation.
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(data.H.bottomRightCorner<3, 3>());
   const Eigen::Vector3d axis = eig.eigenvectors().col(0);
-  Vector6d shift, turn;
-  shift << Eigen::Vector3d::Zero(), axis;
-  turn << (config.hold_tilt ? config.up_world.normalized() : axis), Eigen::Vector3d::Zero();
   // Each direction scaled so that a unit step moves the sample points by 1 m RMS.
   auto unitDisplacement = [&](const Vector6d& d) {
     double sq = 0;
@@ -124,26 +154,67 @@ Pose searchWeakDirections(const TsdVolume& model, const Measurements& measuremen
     const double rms = std::sqrt(sq / static_cast<double>(std::max<std::size_t>(points.size(), 1)));
     return rms > 0 ? Vector6d(d / rms) : d;
   };
-  const Vector6d e1 = unitDisplacement(shift);
-  const Vector6d e2 = unitDisplacement(turn);
+  out.shift << Eigen::Vector3d::Zero(), axis;
+  out.turn << (config.hold_tilt ? config.up_world.normalized() : axis), Eigen::Vector3d::Zero();
+  out.shift = unitDisplacement(out.shift);
+  out.turn = unitDisplacement(out.turn);
+
   const double step = 0.8 * model.config().truncation_m;
   const int n = static_cast<int>(std::ceil(config.search_extent_m / step));
   const int side = 2 * n + 1;
-  std::vector<double> cost(static_cast<std::size_t>(side * side));
+  auto poseAt = [&](const Pose& from, double a, double b) {
+    return applyIncrement(a * out.shift + b * out.turn, frame.pivot, from);
+  };
+  std::vector<double> base;
+  fieldCosts(model, points, T, base);
+  std::vector<Comparison> grid(static_cast<std::size_t>(side * side));
   tbb::parallel_for(0, side * side, [&](int k) {
-    const double a = (k / side - n) * step, b = (k % side - n) * step;
-    cost[static_cast<std::size_t>(k)] =
-        fieldCost(model, points, applyIncrement(a * e1 + b * e2, frame.pivot, T));
+    std::vector<double> c;
+    fieldCosts(model, points, poseAt(T, (k / side - n) * step, (k % side - n) * step), c);
+    grid[static_cast<std::size_t>(k)] = compare(base, c);
   });
   const auto centre = static_cast<std::size_t>(n * side + n);
   std::size_t best = centre;
-  for (std::size_t k = 0; k < cost.size(); ++k)
-    if (cost[k] < cost[best]) best = k;
-  if (!(cost[best] < (1 - config.search_min_gain) * cost[centre])) return T;
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    const bool clearly_better = grid[k].gain_sigmas > config.search_significance &&
+                                grid[k].cost < (1 - config.search_min_gain) * grid[centre].cost;
+    if (clearly_better && grid[k].cost < grid[best].cost) best = k;
+  }
   const double a = (static_cast<int>(best) / side - n) * step;
   const double b = (static_cast<int>(best) % side - n) * step;
-  *shift_m = std::hypot(a, b);
-  return applyIncrement(a * e1 + b * e2, frame.pivot, T);
+  out.moved_m = std::hypot(a, b);
+  out.T_world_sensor = poseAt(T, a, b);
+
+  // Is there a minimum along each direction? Neighbours one and two steps away must fit
+  // significantly worse than the chosen pose.
+  fieldCosts(model, points, out.T_world_sensor, base);
+  auto constrained = [&](double da, double db) {
+    for (double k : {-2.0, -1.0, 1.0, 2.0}) {
+      std::vector<double> c;
+      fieldCosts(model, points, poseAt(out.T_world_sensor, k * da, k * db), c);
+      if (-compare(base, c).gain_sigmas > config.search_significance) return true;
+    }
+    return false;
+  };
+  out.shift_constrained = constrained(step, 0);
+  out.turn_constrained = constrained(0, step);
+  return out;
+}
+
+// The basis without direction e (delta space), orthonormal.
+MotionBasis withoutDirection(const MotionBasis& basis, const Vector6d& e) {
+  const Vector6d u = e.normalized();
+  const Eigen::MatrixXd projected = (Matrix6d::Identity() - u * u.transpose()) * basis;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(projected, Eigen::ComputeThinU);
+  const Eigen::Index keep = (svd.singularValues().array() > 1e-9).count();
+  return svd.matrixU().leftCols(keep);
+}
+
+// Moves T back to the prior along e (delta space), leaving the other directions.
+Pose resetAlong(const Pose& T, const Vector6d& e, const PosePrior& prior,
+                const Eigen::Vector3d& pivot) {
+  const Vector6d xi = incrementBetween(prior.T_world_sensor, T, pivot);
+  return applyIncrement(-(xi.dot(e) / e.squaredNorm()) * e, pivot, T);
 }
 
 }  // namespace
@@ -167,7 +238,7 @@ void FrameAlignConfig::validate() const {
 FrameAlignment alignFrame(const TsdVolume& model, const Measurements& measurements,
                           const PosePrior& prior, const FrameAlignConfig& config) {
   config.validate();
-  const MotionBasis basis = config.hold_tilt ? motionHoldingTilt(config.up_world) : fullMotion();
+  MotionBasis basis = config.hold_tilt ? motionHoldingTilt(config.up_world) : fullMotion();
   const double min_cos = std::cos(config.max_incidence_deg * std::numbers::pi / 180);
   FrameAlignment out;
   out.T_world_sensor = prior.T_world_sensor;
@@ -211,7 +282,21 @@ FrameAlignment alignFrame(const TsdVolume& model, const Measurements& measuremen
         matches.size() >= config.min_matches) {
       searched = true;
       const NormalEquations eq = accumulatePointToPlane(matches, T, frame.pivot, width);
-      T = searchWeakDirections(model, measurements, eq, frame, T, config, &out.search_shift_m);
+      const SearchOutcome found = searchWeakDirections(model, measurements, eq, frame, T, config);
+      T = found.T_world_sensor;
+      out.search_moved_m = found.moved_m;
+      // Directions the frame does not constrain keep the prior's value, and later stages do not
+      // move along them on the noise of the normals.
+      if (!found.shift_constrained) {
+        out.axis_shift_held = true;
+        T = resetAlong(T, found.shift, prior, frame.pivot);
+        basis = withoutDirection(basis, found.shift);
+      }
+      if (!found.turn_constrained) {
+        out.axis_turn_held = true;
+        T = resetAlong(T, found.turn, prior, frame.pivot);
+        basis = withoutDirection(basis, found.turn);
+      }
     }
   }
   out.T_world_sensor = T;

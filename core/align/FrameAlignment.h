@@ -53,9 +53,12 @@ struct FrameAlignConfig {
   double search_extent_m = 0.5;
   std::size_t search_after_stage = 1;
   std::size_t search_points = 1500;
-  // The search moves the pose only when the best candidate's cost is lower than the starting
-  // pose's by this fraction; a featureless stretch scores alike everywhere and keeps the prior.
+  // The search moves the pose only to a candidate whose cost is lower than the starting pose's by
+  // this fraction and by this many standard errors of the point-by-point differences. A
+  // direction along which no neighbour of the chosen pose scores that much worse is not
+  // constrained by the frame: it is held at the prior's value for the remaining stages.
   double search_min_gain = 0.1;
+  double search_significance = 5;
   // Fewer matches than this in a stage leave the pose where the prior puts it.
   std::size_t min_matches = 100;
   void validate() const;  // throws std::invalid_argument
@@ -71,10 +74,14 @@ struct FrameAlignment {
   double noise_sigma_m = 0;                // robust residual scale used to weigh the data
   double kernel_width_m = 0;               // last stage's kernel width
   int iterations = 0;                      // over all stages
-  bool converged = false;     // the last stage ended on a small step, with enough inliers
-  Constraint constraint;      // at the aligned pose, last stage
-  double search_shift_m = 0;  // how far the weak-direction search moved the points (0: not)
-  bool degenerate() const { return constraint.weak_directions > 0; }
+  bool converged = false;        // the last stage ended on a small step, with enough inliers
+  Constraint constraint;         // at the aligned pose, last stage
+  double search_moved_m = 0;     // how far the weak-direction search moved the points (0: not)
+  bool axis_shift_held = false;  // the search found no minimum along the axis: held at the prior
+  bool axis_turn_held = false;   // ... nor about it
+  bool degenerate() const {
+    return axis_shift_held || axis_turn_held || constraint.weak_directions > 0;
+  }
 };
 
 // Aligns the measurements (sensor frame) against the model volume. `prior` holds the

@@ -1,103 +1,119 @@
 // Whole campaigns aligned against the reference (issue 4, "Done when"): simulated shafts with
-// known true poses in the reference's world.
+// known true poses in the reference's world. The long presets are in tests/slow/.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
-#include <numbers>
 
-#include "core/align/CampaignAlignment.h"
-#include "core/campaign/Campaign.h"
 #include "core/sim/Presets.h"
-#include "core/sim/Simulator.h"
-#include "core/sim/Truth.h"
-#include "core/tsd/Fusion.h"
-#include "support/TestSupport.h"
+#include "support/AlignScenes.h"
 
 namespace sw {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
+using test::AlignedScene;
 
-struct PoseErrors {
-  double rms_m = 0, rms_deg = 0, max_m = 0, max_deg = 0;
-  std::size_t worst_frame = 0;
-};
-
-PoseErrors poseErrors(const std::vector<Pose>& estimate, const std::vector<Pose>& target) {
-  PoseErrors e;
-  double sq_t = 0, sq_r = 0;
-  for (std::size_t i = 0; i < estimate.size(); ++i) {
-    const double t = (estimate[i].translation() - target[i].translation()).norm();
-    const double r = rotationAngle(estimate[i].inverse() * target[i]) / kDeg;
-    sq_t += t * t;
-    sq_r += r * r;
-    if (t > e.max_m) {
-      e.max_m = t;
-      e.worst_frame = i;
-    }
-    e.max_deg = std::max(e.max_deg, r);
-  }
-  e.rms_m = std::sqrt(sq_t / static_cast<double>(estimate.size()));
-  e.rms_deg = std::sqrt(sq_r / static_cast<double>(estimate.size()));
-  return e;
-}
-
-struct Aligned {
-  AlignResult result;
-  PoseErrors before, after;
-};
-
-Aligned simulateAndAlign(const sim::SimConfig& config) {
-  test::TempDir dir;
-  sim::simulate(config, dir.path());
-  const Campaign reference = loadCampaign(dir / "reference");
-  const Campaign current = loadCampaign(dir / "current");
-  const sim::Truth truth = sim::loadTruth(dir / "truth.json");
-  FuseConfig fuse;
-  const FuseResult model = fuseCampaign(reference, fuse);
-  AlignConfig config_align;
-  config_align.fuse.origin = model.volume.origin();
-  const auto t0 = std::chrono::steady_clock::now();
-  Aligned out{alignCampaign(model.volume, current, config_align), {}, {}};
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::vector<Pose> estimated, corrected;
-  for (const FrameCorrection& f : out.result.frames) {
-    estimated.push_back(f.T_world_sensor_estimated);
-    corrected.push_back(f.T_world_sensor_corrected);
-  }
-  for (std::size_t i = 0; i < corrected.size(); i += 4) {
-    const Pose& t = truth.current_T_world_sensor_in_ref[i];
-    const Eigen::AngleAxisd d((corrected[i] * t.inverse()).linear());
-    const Eigen::Vector3d w = d.angle() * d.axis() / kDeg;
-    const Eigen::Vector3d dt = corrected[i].translation() - t.translation();
-    std::printf(
-        "  %zu: dt %.1f %.1f %.1f mm  rot %.3f %.3f %.3f deg  rms %.1f mm it %d weak %d search "
-        "%.2f\n",
-        i, dt.x() * 1e3, dt.y() * 1e3, dt.z() * 1e3, w.x(), w.y(), w.z(),
-        out.result.frames[i].alignment.rms_m * 1e3, out.result.frames[i].alignment.iterations,
-        out.result.frames[i].alignment.constraint.weak_directions,
-        out.result.frames[i].alignment.search_shift_m);
-  }
-  out.before = poseErrors(estimated, truth.current_T_world_sensor_in_ref);
-  out.after = poseErrors(corrected, truth.current_T_world_sensor_in_ref);
-  const AlignmentSummary& s = out.result.summary;
-  std::printf(
-      "%s: %zu frames, before rms %.3f m max %.3f m; after rms %.1f mm %.3f deg, max %.1f mm "
-      "(frame %zu) %.3f deg; converged %zu degenerate %zu; max correction %.2f m %.2f deg; %.1f "
-      "s\n",
-      config.preset.c_str(), s.frames, out.before.rms_m, out.before.max_m, out.after.rms_m * 1e3,
-      out.after.rms_deg, out.after.max_m * 1e3, out.after.worst_frame, out.after.max_deg,
-      s.converged, s.degenerate, s.max_correction_m, s.max_correction_deg, seconds);
-  return out;
-}
-
-TEST(CampaignAlignment, DemoPosesMatchTheirTargets) {
-  const Aligned a = simulateAndAlign(sim::presetConfig("demo", 1));
+void expectOnTarget(const AlignedScene& a) {
   EXPECT_LT(a.after.rms_m, 0.02);
   EXPECT_LT(a.after.rms_deg, 0.1);
   EXPECT_LT(a.after.max_m, 0.05);
+  EXPECT_EQ(a.result.summary.converged, a.result.summary.frames);
+}
+
+TEST(CampaignAlignment, DemoPointFramesMatchTheirTargets) {
+  const AlignedScene a = test::simulateAndAlign(sim::presetConfig("demo", 1), "demo points");
+  EXPECT_GT(a.before.max_m, 0.7);
+  expectOnTarget(a);
+}
+
+TEST(CampaignAlignment, DemoTiff3DFramesMatchTheirTargets) {
+  sim::SimConfig config = sim::presetConfig("demo", 1);
+  config.sensor = sim::SensorKind::Tiff3D;
+  const AlignedScene a = test::simulateAndAlign(config, "demo tiff3d");
+  EXPECT_GT(a.before.max_m, 0.7);
+  expectOnTarget(a);
+}
+
+// The corrected poses follow T_corrected = T_fix * T_estimated (DESIGN.md), and the aligned
+// campaign carries them with the navigation's pose kept beside.
+TEST(CampaignAlignment, CorrectionIsAppliedOnTheLeftInTheWorldFrame) {
+  sim::SimConfig config = sim::presetConfig("demo", 2);
+  config.shaft_length_m = 6;
+  const AlignedScene a = test::simulateAndAlign(config, "demo 6 m");
+  ASSERT_FALSE(a.result.frames.empty());
+  for (const FrameCorrection& f : a.result.frames) {
+    const Pose again = f.T_fix * f.T_world_sensor_estimated;
+    EXPECT_LT((again.matrix() - f.T_world_sensor_corrected.matrix()).norm(), 1e-9);
+    const Frame& out = a.result.aligned.frames[f.index];
+    EXPECT_LT((out.T_world_sensor.matrix() - f.T_world_sensor_corrected.matrix()).norm(), 1e-12);
+    ASSERT_TRUE(out.extra.contains("T_world_sensor_estimated"));
+    EXPECT_EQ(out.extra["T_world_sensor_estimated"].size(), 16u);
+  }
+  // The opposite composition (the group's T_i * T_icp, in the sensor frame) would put the sensor
+  // elsewhere: the drift here is a world-frame offset of decimetres.
+  const FrameCorrection& last = a.result.frames.back();
+  const Pose wrong = last.T_world_sensor_estimated * last.T_fix;
+  EXPECT_GT((wrong.translation() - a.target.back().translation()).norm(), 0.05);
+  EXPECT_LT((last.T_world_sensor_corrected.translation() - a.target.back().translation()).norm(),
+            0.02);
+}
+
+// A smooth cylinder without installations does not fix the position along the axis or the
+// heading: the frames are flagged, and the correction there stays where the prior holds it
+// instead of wandering on noise, while the lateral drift is still removed.
+TEST(CampaignAlignment, FeaturelessCylinderDoesNotSlideAlongTheAxis) {
+  sim::SimConfig config = sim::presetConfig("demo", 3);
+  config.shaft_length_m = 15;
+  config.changes.clear();
+  config.buntons = false;
+  config.guide_rails = false;
+  config.pipe_column = false;
+  config.roughness_amplitude_m = 0;
+  config.undulation_amplitude_m = 0;
+  config.inclination_deg = 0;
+  config.meander_amplitude_m = 0;
+  const AlignedScene a = test::simulateAndAlign(config, "featureless cylinder");
+  const AlignmentSummary& s = a.result.summary;
+  EXPECT_GE(s.degenerate, s.frames * 9 / 10);
+  double max_axial = 0, max_lateral = 0, max_axial_step = 0;
+  double previous_axial = 0;
+  for (const FrameCorrection& f : a.result.frames) {
+    const Eigen::Vector3d c =
+        f.T_world_sensor_corrected.translation() - f.T_world_sensor_estimated.translation();
+    max_axial = std::max(max_axial, std::abs(c.z()));
+    max_axial_step = std::max(max_axial_step, std::abs(c.z() - previous_axial));
+    previous_axial = c.z();
+    const Eigen::Vector3d e =
+        f.T_world_sensor_corrected.translation() - a.target[f.index].translation();
+    max_lateral = std::max(max_lateral, e.head<2>().norm());
+    EXPECT_TRUE(f.alignment.axis_shift_held) << "frame " << f.index;
+    EXPECT_TRUE(f.alignment.axis_turn_held) << "frame " << f.index;
+  }
+  std::printf(
+      "featureless: axial correction max %.2f mm, largest step %.2f mm; lateral error "
+      "max %.1f mm\n",
+      max_axial * 1e3, max_axial_step * 1e3, max_lateral * 1e3);
+  // The prior would allow 2 cm + 5 cm/m per frame; the noise does not move the axis by 1 mm.
+  EXPECT_LT(max_axial, 0.002);
+  EXPECT_LT(max_axial_step, 0.001);
+  EXPECT_LT(max_lateral, 0.02);
+}
+
+// Gains and losses in the current campaign are outliers to the registration: the aligned poses
+// agree with those of the same campaign without changes.
+TEST(CampaignAlignment, RealChangesDoNotPullThePoses) {
+  const sim::SimConfig with = sim::presetConfig("demo", 4);
+  sim::SimConfig without = with;
+  without.changes.clear();
+  const AlignedScene a = test::simulateAndAlign(with, "demo with changes");
+  const AlignedScene b = test::simulateAndAlign(without, "demo without changes");
+  ASSERT_EQ(a.result.frames.size(), b.result.frames.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < a.result.frames.size(); ++i)
+    worst = std::max(worst, (a.result.frames[i].T_world_sensor_corrected.translation() -
+                             b.result.frames[i].T_world_sensor_corrected.translation())
+                                .norm());
+  std::printf("changes moved the aligned poses by at most %.2f mm\n", worst * 1e3);
+  EXPECT_LT(worst, 0.01);
 }
 
 }  // namespace

@@ -50,41 +50,80 @@ TEST(PointToPlane, IncrementBetweenInvertsApplyIncrement) {
   EXPECT_LT(rotationErrorDeg(b, c), 1e-7);
 }
 
-// A frame displaced by up to 0.5 m and 5 degrees returns to its true pose.
+// A frame displaced by 0.5 m and 5 degrees, in random directions (so with tilt, which the
+// campaign alignment holds but a frame on its own need not), returns to its true pose.
 TEST(FrameAlignment, RecoversHalfAMetreAndFiveDegrees) {
   const SimulatedFrames f = test::simulateFrames(test::shortShaftConfig(8, 0.003));
   const TsdVolume model = fuseTrue(f);
   sim::Rng rng(11);
+  FrameAlignConfig config;
+  config.hold_tilt = false;
   double worst_t = 0, worst_r = 0;
-  for (std::size_t i = 4; i + 4 < f.clouds.size(); i += 1) {
-    const Eigen::Vector3d axis_dir = randomUnit(rng);
-    const Eigen::Vector3d shift = 0.5 * randomUnit(rng);
+  std::size_t frames = 0;
+  for (std::size_t i = 4; i + 4 < f.clouds.size(); ++i) {
     Pose start = f.T_world_sensor_true[i];
-    start.prerotate(Eigen::AngleAxisd(5 * kDeg, axis_dir));
-    start.translation() = f.T_world_sensor_true[i].translation() + shift;
+    start.prerotate(Eigen::AngleAxisd(5 * kDeg, randomUnit(rng)));
+    start.translation() = f.T_world_sensor_true[i].translation() + 0.5 * randomUnit(rng);
     PosePrior prior;
     prior.T_world_sensor = start;
     prior.information = isotropicInformation(10 * kDeg, 1.0);
-    FrameAlignConfig config;
-    config.hold_tilt = false;
     const FrameAlignment a =
         alignFrame(model, PointsModel(f.clouds[i]).measurements(), prior, config);
     const double et = translationError(a.T_world_sensor, f.T_world_sensor_true[i]);
     const double er = rotationErrorDeg(a.T_world_sensor, f.T_world_sensor_true[i]);
-    const Eigen::Vector3d dt =
-        a.T_world_sensor.translation() - f.T_world_sensor_true[i].translation();
-    const Eigen::AngleAxisd dr((a.T_world_sensor * f.T_world_sensor_true[i].inverse()).linear());
-    std::printf("  dt %.3f %.3f %.3f  rot axis %.2f %.2f %.2f angle %.2f\n", dt.x(), dt.y(), dt.z(),
-                dr.axis().x(), dr.axis().y(), dr.axis().z(), dr.angle() / kDeg);
-    std::printf("search %.3f\n", a.search_shift_m);
-    std::printf("frame %zu: %.1f mm %.3f deg it %d conv %d rms %.2f mm inl %.2f weak %d sig %.2g\n",
-                i, et * 1e3, er, a.iterations, a.converged, a.rms_m * 1e3, a.inlier_ratio,
-                a.constraint.weak_directions, a.constraint.weakest_sigma_m);
+    std::printf(
+        "frame %zu: %.1f mm %.3f deg; %d iterations, rms %.2f mm, inliers %.2f, search "
+        "moved %.2f m\n",
+        i, et * 1e3, er, a.iterations, a.rms_m * 1e3, a.inlier_ratio, a.search_moved_m);
+    EXPECT_TRUE(a.converged) << "frame " << i;
+    EXPECT_FALSE(a.degenerate()) << "frame " << i;
     worst_t = std::max(worst_t, et);
     worst_r = std::max(worst_r, er);
+    ++frames;
   }
+  EXPECT_GE(frames, 8u);
   EXPECT_LT(worst_t, 0.005);
   EXPECT_LT(worst_r, 0.05);
+}
+
+// Without the search, point-to-plane alone stops at the nearest feature: the search is what
+// recovers the axis and the heading (this is the comparison that justifies it).
+TEST(FrameAlignment, WithoutTheSearchLargeOffsetsAlongTheAxisAreNotRecovered) {
+  const SimulatedFrames f = test::simulateFrames(test::shortShaftConfig(8, 0.003));
+  const TsdVolume model = fuseTrue(f);
+  FrameAlignConfig config;
+  config.search_extent_m = 0;
+  std::size_t failed = 0, frames = 0;
+  for (std::size_t i = 4; i + 4 < f.clouds.size(); ++i) {
+    Pose start = f.T_world_sensor_true[i];
+    start.prerotate(Eigen::AngleAxisd(4 * kDeg, Eigen::Vector3d::UnitZ()));
+    start.translation() += Eigen::Vector3d(0, 0, 0.35);
+    PosePrior prior;
+    prior.T_world_sensor = start;
+    prior.information = isotropicInformation(10 * kDeg, 1.0);
+    const FrameAlignment a =
+        alignFrame(model, PointsModel(f.clouds[i]).measurements(), prior, config);
+    failed += translationError(a.T_world_sensor, f.T_world_sensor_true[i]) > 0.02 ? 1 : 0;
+    ++frames;
+  }
+  std::printf("without the search %zu of %zu frames stay > 2 cm off\n", failed, frames);
+  EXPECT_GE(failed, frames / 2);
+}
+
+TEST(FrameAlignment, BadConfigurationIsRefused) {
+  FrameAlignConfig c;
+  c.stages.clear();
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  c = {};
+  c.stages[2].kernel_width_m = 0;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  c = {};
+  c.search_after_stage = c.stages.size();
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  c = {};
+  c.max_incidence_deg = 95;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+  EXPECT_NO_THROW(FrameAlignConfig{}.validate());
 }
 
 }  // namespace
