@@ -40,8 +40,10 @@ const std::vector<Command>& commands() {
        &runMesh, ""},
       {"slice", "slice VOLUME --depth D --out PNG [--size PX] [--no-annotations]",
        "draw the red/blue slice at depth D", &runSlice, ""},
-      {"align", "align REFERENCE CURRENT --out DIR", "correct the drift of CURRENT", nullptr,
-       "drift-correcting alignment (issue 4)"},
+      {"align",
+       "align REFERENCE CURRENT --out DIR [--voxel M] [--projection cube-map|cylindrical]\n"
+       "                   [--free-tilt] [--search M] [--scene VOLUME]",
+       "correct the drift of CURRENT against REFERENCE (a campaign or a volume)", &runAlign, ""},
       {"diff", "diff REFERENCE CURRENT --out changes.json", "compare two volumes or campaigns",
        nullptr, "change detection (issue 5)"},
       {"inspect", "inspect REFERENCE CURRENT --out DIR", "fuse, align, fuse, compare", nullptr,

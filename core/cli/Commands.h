@@ -15,5 +15,6 @@ int runImportCloud(const std::vector<std::string>& args, Progress& progress);
 int runFuse(const std::vector<std::string>& args, Progress& progress);
 int runMesh(const std::vector<std::string>& args, Progress& progress);
 int runSlice(const std::vector<std::string>& args, Progress& progress);
+int runAlign(const std::vector<std::string>& args, Progress& progress);
 
 }  // namespace sw::cli
