@@ -27,6 +27,18 @@ if(PCL_IO_FOUND)
 endif()
 gtest_discover_tests(shaftwatch_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
+# The slow suite (minutes per test): long simulated campaigns. Not in the default ctest preset;
+# `scripts/test --slow` runs it.
+file(GLOB slow_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slow/*.cpp)
+add_executable(shaftwatch_slow_tests ${slow_test_sources} support/TestSupport.cpp
+  support/AlignScenes.cpp)
+target_include_directories(shaftwatch_slow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(shaftwatch_slow_tests PRIVATE shaftwatch_core GTest::gtest GTest::gtest_main)
+target_compile_definitions(shaftwatch_slow_tests PRIVATE
+  SHAFTWATCH_REAL_DATA="${SHAFTWATCH_REAL_DATA}")
+shaftwatch_set_warnings(shaftwatch_slow_tests)
+gtest_discover_tests(shaftwatch_slow_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
+
 # End-to-end tests of the shaftwatch command line.
 file(GLOB cli_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(shaftwatch_cli_tests ${cli_test_sources} support/TestSupport.cpp)

@@ -33,6 +33,13 @@ TEST(CampaignAlignment, DemoTiff3DFramesMatchTheirTargets) {
   expectOnTarget(a);
 }
 
+// The paper's case: about 5 m of lateral drift over 122 m (DESIGN.md's survey122 preset).
+TEST(CampaignAlignment, Survey122PointFramesMatchTheirTargets) {
+  const AlignedScene a = test::simulateAndAlign(sim::presetConfig("survey122", 1), "survey122");
+  EXPECT_GT(a.before.max_m, 4.5);
+  expectOnTarget(a);
+}
+
 // The corrected poses follow T_corrected = T_fix * T_estimated (DESIGN.md), and the aligned
 // campaign carries them with the navigation's pose kept beside.
 TEST(CampaignAlignment, CorrectionIsAppliedOnTheLeftInTheWorldFrame) {

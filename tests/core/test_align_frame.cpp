@@ -110,6 +110,20 @@ TEST(FrameAlignment, WithoutTheSearchLargeOffsetsAlongTheAxisAreNotRecovered) {
   EXPECT_GE(failed, frames / 2);
 }
 
+// A frame that sees nothing of the model (beyond the reference's end) keeps the prior's pose
+// and says it did not converge.
+TEST(FrameAlignment, WithoutOverlapThePriorIsKeptAndFlagged) {
+  const SimulatedFrames f = test::simulateFrames(test::shortShaftConfig(3, 0.003));
+  const TsdVolume empty(VolumeConfig{}, f.T_world_sensor_true.front().translation());
+  PosePrior prior;
+  prior.T_world_sensor = f.T_world_sensor_true[2];
+  prior.information = isotropicInformation(kDeg, 0.05);
+  const FrameAlignment a = alignFrame(empty, PointsModel(f.clouds[2]).measurements(), prior);
+  EXPECT_FALSE(a.converged);
+  EXPECT_EQ(a.matches, 0u);
+  EXPECT_LT((a.T_world_sensor.matrix() - prior.T_world_sensor.matrix()).norm(), 1e-12);
+}
+
 TEST(FrameAlignment, BadConfigurationIsRefused) {
   FrameAlignConfig c;
   c.stages.clear();
