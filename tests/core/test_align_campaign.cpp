@@ -4,7 +4,10 @@
 
 #include <cmath>
 
+#include "core/campaign/CampaignCheck.h"
+#include "core/campaign/ImportCloud.h"
 #include "core/sim/Presets.h"
+#include "core/tsd/Fusion.h"
 #include "support/AlignScenes.h"
 
 namespace sw {
@@ -37,6 +40,32 @@ TEST(CampaignAlignment, DemoTiff3DFramesMatchTheirTargets) {
 TEST(CampaignAlignment, Survey122PointFramesMatchTheirTargets) {
   const AlignedScene a = test::simulateAndAlign(sim::presetConfig("survey122", 1), "survey122");
   EXPECT_GT(a.before.max_m, 4.5);
+  expectOnTarget(a);
+}
+
+// The reference may be one world-frame cloud of the whole shaft (a map from another system),
+// cut into slices by import-cloud: here the reference campaign's frames merged at their own
+// poses.
+TEST(CampaignAlignment, ReferenceImportedFromOneWorldCloud) {
+  sim::SimConfig config = sim::presetConfig("demo", 5);
+  config.shaft_length_m = 12;
+  config.changes.clear();
+  auto imported = [](const std::filesystem::path& simulation) {
+    const Campaign reference = loadCampaign(simulation / "reference");
+    PointCloudBuilder world(inspectionOrigin(reference));
+    for (std::size_t i = 0; i < reference.frames.size(); ++i) {
+      const PointCloud frame = readFramePoints(reference, i);
+      for (std::size_t k = 0; k < frame.size(); ++k)
+        world.add(reference.frames[i].T_world_sensor * frame.absolute(k));
+    }
+    const ImportCloudResult slices =
+        sliceCloud(std::move(world).finish(), ImportCloudConfig{}, NullProgress::instance());
+    writeImportedCampaign(slices, "merged reference", ImportCloudConfig{}, simulation / "imported",
+                          NullProgress::instance());
+    return fuseCampaign(loadCampaign(simulation / "imported"), FuseConfig{}).volume;
+  };
+  const AlignedScene a =
+      test::simulateAndAlign(config, "demo against an imported cloud", {}, imported);
   expectOnTarget(a);
 }
 

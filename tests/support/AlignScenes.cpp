@@ -33,18 +33,21 @@ PoseErrors poseErrors(const std::vector<Pose>& estimate, const std::vector<Pose>
   return e;
 }
 
+TsdVolume fuseSimulatedReference(const std::filesystem::path& simulation) {
+  return fuseCampaign(loadCampaign(simulation / "reference"), FuseConfig{}).volume;
+}
+
 AlignedScene simulateAndAlign(const sim::SimConfig& config, const std::string& label,
-                              AlignConfig align) {
+                              AlignConfig align, const ModelBuilder& build_model) {
   TempDir dir;
   sim::simulate(config, dir.path());
-  const Campaign reference = loadCampaign(dir / "reference");
   const Campaign current = loadCampaign(dir / "current");
   const sim::Truth truth = sim::loadTruth(dir / "truth.json");
-  const FuseResult model = fuseCampaign(reference, FuseConfig{});
-  align.fuse.origin = model.volume.origin();
+  const TsdVolume model = build_model(dir.path());
+  align.fuse.origin = model.origin();
   const auto start = std::chrono::steady_clock::now();
   AlignedScene out;
-  out.result = alignCampaign(model.volume, current, align);
+  out.result = alignCampaign(model, current, align);
   out.align_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.target = truth.current_T_world_sensor_in_ref;

@@ -2,6 +2,8 @@
 // Simulated campaign pairs, fused and aligned, with the errors of the aligned poses against the
 // truth (current_T_world_sensor_in_ref): shared by the alignment tests of the default and the
 // slow suite.
+#include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,10 +25,15 @@ struct AlignedScene {
   double align_seconds = 0;
 };
 
-// Simulates `config` into a temporary directory, fuses the reference with the default volume,
-// aligns the current campaign with `align` (its fuse.origin is set to the model's) and prints a
-// one-line summary labelled `label`.
+// Builds the Modelspace from the simulation directory (reference/, current/, truth.json).
+using ModelBuilder = std::function<TsdVolume(const std::filesystem::path& simulation)>;
+TsdVolume fuseSimulatedReference(const std::filesystem::path& simulation);
+
+// Simulates `config` into a temporary directory, builds the model (by default: the reference
+// fused with the default volume), aligns the current campaign with `align` (its fuse.origin is
+// set to the model's) and prints a one-line summary labelled `label`.
 AlignedScene simulateAndAlign(const sim::SimConfig& config, const std::string& label,
-                              AlignConfig align = {});
+                              AlignConfig align = {},
+                              const ModelBuilder& model = fuseSimulatedReference);
 
 }  // namespace sw::test
