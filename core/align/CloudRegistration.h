@@ -5,11 +5,14 @@
 // The target gets a normal per point from a PCA of its k nearest neighbours; points whose
 // neighbourhood is not flat enough to define a plane (a line of a scan ring, a corner, noise)
 // are not used as targets. Each source point is paired with its nearest reliable target point
-// (re-associated every iteration) and the pose is solved by the robust point-to-plane
-// Gauss-Newton of PointToPlane.h, with all six degrees of freedom and a weak prior on the
-// starting pose. Coarse to fine: the kernel width, which is also the largest distance at which
-// a pair is formed, shrinks geometrically over the stages from a start derived from the data
-// (a fraction of the source's extent) to a few median point spacings of the target.
+// (re-associated every iteration) when that is within the kernel width or within the
+// neighbourhood the target point's plane was fitted to (so that sparse regions, such as the far
+// field of a LiDAR, are not dropped by the fine stages), and the pose is solved by the robust
+// point-to-plane Gauss-Newton of PointToPlane.h, with all six degrees of freedom and a weak prior
+// on the starting pose. Coarse to fine: the kernel width (the Tukey width of the residuals, and
+// the pairing distance) shrinks geometrically over the stages from a start derived from the data
+// (a fraction of the source's extent) to a few median point spacings of the target, but never
+// below a few robust standard deviations of the residuals (noisy data keeps a wider kernel).
 //
 // Frames: T_target_source maps absolute source coordinates (origin + point) to absolute target
 // coordinates. Internally both clouds stay relative to their own origins, so mine-grid or UTM
@@ -32,6 +35,9 @@ struct CloudRegistrationConfig {
   double start_kernel_fraction = 0.15;
   double final_kernel_m = 0;  // 0: final_kernel_spacings * median target spacing
   double final_kernel_spacings = 4;
+  // A stage's kernel is widened to this many robust standard deviations of its residuals (never
+  // beyond the previous stage's), for data noisier than its spacing (4.685: Tukey's 95 %).
+  double kernel_sigmas = 4.685;
   int max_iterations = 30;  // Gauss-Newton iterations per stage
   // A stage has converged when a step moves the points by less than this (rotation measured at
   // the points' RMS distance from the pivot). 0: 1 % of the median target spacing.
@@ -40,9 +46,11 @@ struct CloudRegistrationConfig {
   // directions the data leaves free. Translation 0: the target's bounding-box diagonal.
   double prior_sigma_rotation_rad = 1.0;
   double prior_sigma_translation_m = 0;
-  std::size_t max_source_points = 0;  // source points used (evenly thinned); 0 = all
-  std::size_t min_matches = 50;       // fewer inliers than this stop a stage
-  void validate() const;              // throws std::invalid_argument
+  // The source is thinned to one point per cube of this side (metres) before registering; 0 =
+  // all points. For speed on large clouds; it also evens out a scan's density.
+  double source_voxel_m = 0;
+  std::size_t min_matches = 50;  // fewer inliers than this stop a stage
+  void validate() const;         // throws std::invalid_argument
 };
 
 struct CloudRegistrationResult {
@@ -81,7 +89,8 @@ class CloudTarget {
   std::unique_ptr<Data> data_;
 };
 
-// Registers `source` against `target` starting from T_target_source_initial. Throws
+// Registers `source` against `target` starting from T_target_source_initial. With a prepared
+// CloudTarget, the normal settings of `config` are those the target was built with. Throws
 // std::invalid_argument for an invalid config, or clouds too small to register (fewer finite
 // points than the normal neighbourhood, or fewer reliable target normals than min_matches).
 CloudRegistrationResult registerClouds(const CloudTarget& target, const PointCloud& source,

@@ -26,10 +26,25 @@ Measurements thinned(const Measurements& all, std::size_t max_rays) {
   return m;
 }
 
-// Pairs each measurement whose ray hits the model with the plane there.
+// Pairs each measurement whose ray hits the model with the plane there; with window > 0 each
+// ray is marched only within `window` of its measured range.
 std::vector<PlaneMatch> associate(const TsdVolume& model, const Measurements& m,
-                                  const Pose& T_world_sensor, double min_cos_incidence) {
-  const RaycastResult cast = raycast(model, T_world_sensor, m.rays);
+                                  const Pose& T_world_sensor, double min_cos_incidence,
+                                  double window) {
+  RaycastConfig rc;
+  std::vector<float> start, end;
+  if (window > 0) {
+    const auto w = static_cast<float>(window);
+    start.resize(m.size());
+    end.resize(m.size());
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      start[i] = m.range_m[i] - w;
+      end[i] = m.range_m[i] + w;
+    }
+    rc.start_range_m = start;
+    rc.end_range_m = end;
+  }
+  const RaycastResult cast = raycast(model, T_world_sensor, m.rays, rc);
   const Eigen::Matrix3f R = T_world_sensor.linear().cast<float>();
   std::vector<PlaneMatch> matches;
   matches.reserve(cast.hits);
@@ -229,6 +244,7 @@ void FrameAlignConfig::validate() const {
     throw std::invalid_argument("the alignment search needs points and an existing stage");
   if (!(min_noise_m > 0) || !(converged_step_m > 0) || !(kernel_sigmas > 0))
     throw std::invalid_argument("alignment noise floor, step and kernel sigmas must be > 0");
+  if (!(ray_window_m >= 0)) throw std::invalid_argument("alignment ray window must be >= 0");
   if (hold_tilt && !(up_world.norm() > 0))
     throw std::invalid_argument("alignment holding tilt needs an up direction");
   if (!(max_incidence_deg > 0 && max_incidence_deg <= 90))
@@ -252,7 +268,8 @@ FrameAlignment alignFrame(const TsdVolume& model, const Measurements& measuremen
     const AlignStage& stage = config.stages[stage_index];
     const Measurements m = thinned(measurements, stage.max_rays);
     out.rays = m.size();
-    matches = associate(model, m, T, min_cos);
+    const bool after_search = config.search_extent_m > 0 && stage_index > config.search_after_stage;
+    matches = associate(model, m, T, min_cos, after_search ? config.ray_window_m : 0.0);
     out.matches = matches.size();
     frame = frameOf(matches, T);
     width = stage.kernel_width_m;

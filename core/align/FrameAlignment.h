@@ -43,6 +43,10 @@ struct FrameAlignConfig {
   // A stage's kernel is widened to this many robust standard deviations of its residuals,
   // so that noisier data than the default stages expect is not cut off (4.685: Tukey's 95 %).
   double kernel_sigmas = 4.685;
+  // Stages after the search march each ray only within this distance either side of its
+  // measured range: by then the pose is centimetres from right, and the window skips the empty
+  // shaft the rays would otherwise cross step by step. 0: march every ray from the sensor.
+  double ray_window_m = 0.3;
   // Rays meeting the model surface more obliquely than this are not used.
   double max_incidence_deg = 80;
   // After stage `search_after_stage`, the two directions the data constrains least (along and

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 
 namespace sw {
 namespace {
@@ -211,13 +212,22 @@ RaycastResult raycast(const TsdVolume& volume, const Pose& T_world_sensor, const
   const Marcher marcher{
       volume, grid, voxel, 1.0f / voxel, volume.truncation(), BlockGridMap(voxel)};
 
+  const bool windowed = !config.start_range_m.empty();
+  if (windowed && (config.start_range_m.size() != n || config.end_range_m.size() != n))
+    throw std::invalid_argument("raycast: per-ray windows need one start and one end per ray");
   std::vector<std::uint8_t>& hit = result.hit;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256),
                     [&](const tbb::blocked_range<std::size_t>& range) {
                       for (std::size_t i = range.begin(); i != range.end(); ++i) {
                         const Eigen::Vector3f o = R * rays.origins_sensor[i] + t;
                         const Eigen::Vector3f d = R * rays.directions_sensor[i];
-                        const float t_hit = marcher.march(o, d, config.min_range_m, max_range);
+                        const float t_start =
+                            windowed ? std::max(config.min_range_m, config.start_range_m[i])
+                                     : config.min_range_m;
+                        const float t_end = windowed ? std::min(max_range, config.end_range_m[i])
+                                                     : max_range;
+                        if (!(t_end > t_start)) continue;
+                        const float t_hit = marcher.march(o, d, t_start, t_end);
                         if (!std::isfinite(t_hit)) continue;
                         const Eigen::Vector3f p = o + t_hit * d;
                         Eigen::Vector3f gradient;

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "core/geometry/Pose.h"
@@ -20,6 +21,10 @@ namespace sw {
 struct RaycastConfig {
   float min_range_m = 0.05f;  // start this far along each ray
   float max_range_m = 0;      // 0: the ray set's own max_range_m
+  // Optional per-ray window [start, end] (one entry per ray, or empty), within the limits above.
+  // The alignment knows where each ray's surface should be (its measured range) and marches
+  // only a window around it, which skips most of the empty shaft.
+  std::span<const float> start_range_m, end_range_m;
 };
 
 // One entry per ray of the RaySet; where hit[i] is 0 the other entries are NaN.

@@ -185,10 +185,11 @@ Pose readMatrix(const std::string& path) {
 
 TEST(CloudRegistrationReal, LidarPairMatchesItsReferenceFromIdentity) {
   const PointCloud source = readPointCloud(test::realData("lidar-pair/source.ply"));
-  const PointCloud target = readPointCloud(test::realData("lidar-pair/target.ply"));
+  const CloudTarget target(readPointCloud(test::realData("lidar-pair/target.ply")));
   const Pose T_ref = readMatrix(test::realData("lidar-pair/T_target_source.txt").string());
   // The sensor sits at the source frame's origin; its displacement is the translation error.
   const Eigen::Vector3d sensor = Eigen::Vector3d::Zero();
+  // Identity is an honest start: the scans are 0.7 degrees and half a metre apart.
   const PoseError start = poseError(Pose::Identity(), T_ref, sensor);
   const auto t0 = std::chrono::steady_clock::now();
   const CloudRegistrationResult r = registerClouds(target, source, Pose::Identity());
@@ -200,10 +201,20 @@ TEST(CloudRegistrationReal, LidarPairMatchesItsReferenceFromIdentity) {
       start.rotation_deg, start.translation_mm, e.rotation_deg, e.translation_mm, r.iterations,
       r.rms_m * 1e3, r.inlier_ratio, r.target_spacing_m * 1e3, r.start_kernel_m, r.final_kernel_m,
       r.reliable_normals, target.size(), time_s);
+  EXPECT_GT(start.translation_mm, 400.0);
   EXPECT_TRUE(r.converged);
   EXPECT_LT(e.rotation_deg, 0.2);
   EXPECT_LT(e.translation_mm, 20.0);
   EXPECT_EQ(r.constraint.weak_directions, 0);
+
+  // Started from the reference itself, it goes to the same pose: the remaining difference is
+  // where this estimator's optimum lies, not an unfinished descent.
+  const CloudRegistrationResult from_ref = registerClouds(target, source, T_ref);
+  const PoseError apart = poseError(from_ref.T_target_source, r.T_target_source, sensor);
+  std::printf("lidar pair from the reference: %.4f deg %.2f mm from the run from identity\n",
+              apart.rotation_deg, apart.translation_mm);
+  EXPECT_LT(apart.rotation_deg, 0.01);
+  EXPECT_LT(apart.translation_mm, 1.0);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -265,6 +276,19 @@ TEST(CloudRegistration, SyntheticTerrainRecoversTheKnownTransform) {
   EXPECT_GT(r.inlier_ratio, 0.95);
   EXPECT_EQ(r.constraint.weak_directions, 0);
   EXPECT_NEAR(r.target_spacing_m, 0.02, 0.001);
+  EXPECT_EQ(r.source_points, pair.source.size());
+
+  // Thinned to one point per 4.5 cm cube (the grid is 2 cm), it still lands on the answer.
+  CloudRegistrationConfig thin;
+  thin.source_voxel_m = 0.045;
+  const CloudRegistrationResult t = registerClouds(pair.target, pair.source, T_start, thin);
+  const PoseError et = poseError(t.T_target_source, pair.T_target_source, c_source);
+  std::printf("synthetic thinned to %zu of %zu points: %.4f deg %.3f mm\n", t.source_points,
+              pair.source.size(), et.rotation_deg, et.translation_mm);
+  EXPECT_LT(t.source_points, pair.source.size() / 3);
+  EXPECT_GT(t.source_points, pair.source.size() / 8);
+  EXPECT_LT(et.rotation_deg, 0.05);
+  EXPECT_LT(et.translation_mm, 0.6);
 }
 
 TEST(CloudRegistration, ResultDoesNotDependOnTheThreadCount) {
@@ -327,6 +351,12 @@ TEST(CloudRegistration, BadConfigAndTooSmallCloudsAreRefused) {
   c = {};
   c.min_matches = 5;
   EXPECT_EQ(message(c), "cloud registration: min_matches must be >= 6 (six unknowns)");
+  c = {};
+  c.source_voxel_m = -0.1;
+  EXPECT_EQ(message(c), "cloud registration: source_voxel_m must be >= 0");
+  c = {};
+  c.kernel_sigmas = 0;
+  EXPECT_EQ(message(c), "cloud registration: kernel_sigmas must be > 0");
   c = {};
   c.max_iterations = 0;
   EXPECT_EQ(message(c), "cloud registration: max_iterations must be >= 1");
