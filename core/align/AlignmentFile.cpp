@@ -27,6 +27,7 @@ json parameters(const AlignConfig& c) {
           {"max_iterations", f.max_iterations},
           {"hold_tilt", f.hold_tilt},
           {"search_extent_m", f.search_extent_m},
+          {"search_prior_sigmas", f.search_prior_sigmas},
           {"search_after_stage", f.search_after_stage},
           {"search_points", f.search_points},
           {"search_min_gain", f.search_min_gain},

@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
@@ -149,7 +150,7 @@ struct SearchOutcome {
 // constrained at all.
 SearchOutcome searchWeakDirections(const TsdVolume& model, const Measurements& measurements,
                                    const NormalEquations& data, const Frame& frame, const Pose& T,
-                                   const FrameAlignConfig& config) {
+                                   const FrameAlignConfig& config, double extent_m) {
   SearchOutcome out;
   out.T_world_sensor = T;
   const Measurements sample = thinned(measurements, config.search_points);
@@ -175,7 +176,7 @@ SearchOutcome searchWeakDirections(const TsdVolume& model, const Measurements& m
   out.turn = unitDisplacement(out.turn);
 
   const double step = 0.8 * model.config().truncation_m;
-  const int n = static_cast<int>(std::ceil(config.search_extent_m / step));
+  const int n = std::max(2, static_cast<int>(std::ceil(extent_m / step)));
   const int side = 2 * n + 1;
   auto poseAt = [&](const Pose& from, double a, double b) {
     return applyIncrement(a * out.shift + b * out.turn, frame.pivot, from);
@@ -214,6 +215,20 @@ SearchOutcome searchWeakDirections(const TsdVolume& model, const Measurements& m
   out.shift_constrained = constrained(step, 0);
   out.turn_constrained = constrained(0, step);
   return out;
+}
+
+// How far the search looks: as far as the prior says the pose may be wrong (search_prior_sigmas
+// of its largest standard deviation, a rotation counted at the points' lever arm), at most the
+// configured extent.
+double searchExtent(const PosePrior& prior, const Frame& frame, const FrameAlignConfig& config) {
+  if (!(config.search_prior_sigmas > 0)) return config.search_extent_m;
+  const Eigen::FullPivLU<Matrix6d> lu(prior.information);
+  if (!lu.isInvertible()) return config.search_extent_m;
+  const Vector6d variance = lu.inverse().diagonal();
+  const double rotation = std::sqrt(variance.head<3>().maxCoeff()) * frame.lever_m;
+  const double translation = std::sqrt(variance.tail<3>().maxCoeff());
+  return std::min(config.search_extent_m,
+                  config.search_prior_sigmas * std::max(rotation, translation));
 }
 
 // The basis without direction e (delta space), orthonormal.
@@ -299,7 +314,8 @@ FrameAlignment alignFrame(const TsdVolume& model, const Measurements& measuremen
         matches.size() >= config.min_matches) {
       searched = true;
       const NormalEquations eq = accumulatePointToPlane(matches, T, frame.pivot, width);
-      const SearchOutcome found = searchWeakDirections(model, measurements, eq, frame, T, config);
+      const SearchOutcome found = searchWeakDirections(model, measurements, eq, frame, T, config,
+                                                       searchExtent(prior, frame, config));
       T = found.T_world_sensor;
       out.search_moved_m = found.moved_m;
       // Directions the frame does not constrain keep the prior's value, and later stages do not

@@ -55,6 +55,9 @@ struct FrameAlignConfig {
   // the points in the model. Point-to-plane alone slides only slowly along such directions and
   // stops at features a few centimetres off. 0 disables the search.
   double search_extent_m = 0.5;
+  // ... but no farther than this many of the prior's standard deviations (a frame whose prior
+  // says it is within 4.5 cm is searched over +-13.5 cm). 0: always the full extent.
+  double search_prior_sigmas = 3;
   std::size_t search_after_stage = 1;
   std::size_t search_points = 1500;
   // The search moves the pose only to a candidate whose cost is lower than the starting pose's by

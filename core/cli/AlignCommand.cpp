@@ -30,8 +30,9 @@ TsdVolume referenceModel(const std::filesystem::path& path, const Args& a, const
       throw UsageError("--voxel applies to a reference campaign; " + displayName(path) +
                        " is a volume file with its own voxel size");
     LoadedVolume loaded = loadVolume(path, progress);
-    *described = displayName(path) + " (volume, voxel " +
-                 std::to_string(loaded.volume.config().voxel_size_m) + " m)";
+    char voxel[32];
+    std::snprintf(voxel, sizeof voxel, "%g", loaded.volume.config().voxel_size_m);
+    *described = displayName(path) + " (volume, voxel " + voxel + " m)";
     return std::move(loaded.volume);
   }
   const Campaign reference = loadCampaign(path);

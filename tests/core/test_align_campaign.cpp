@@ -29,10 +29,13 @@ TEST(CampaignAlignment, DemoPointFramesMatchTheirTargets) {
 }
 
 TEST(CampaignAlignment, DemoTiff3DFramesMatchTheirTargets) {
+  // 12 m of the demo shaft: rendering the rig's eight cameras is what takes the time here; the
+  // slow suite runs whole presets with Tiff3D frames.
   sim::SimConfig config = sim::presetConfig("demo", 1);
   config.sensor = sim::SensorKind::Tiff3D;
-  const AlignedScene a = test::simulateAndAlign(config, "demo tiff3d");
-  EXPECT_GT(a.before.max_m, 0.7);
+  config.shaft_length_m = 12;
+  const AlignedScene a = test::simulateAndAlign(config, "demo tiff3d, 12 m");
+  EXPECT_GT(a.before.max_m, 0.3);
   expectOnTarget(a);
 }
 
