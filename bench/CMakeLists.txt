@@ -22,6 +22,14 @@ foreach(src IN LISTS bench_sources)
   shaftwatch_set_warnings(${name})
 endforeach()
 
+# PCL's GICP and ICP are the peers of the frame alignment, in bench_align only (pkg-config, as
+# above; pcl_registration brings pcl_filters in through its Requires).
+pkg_check_modules(PCL_REG IMPORTED_TARGET pcl_registration pcl_kdtree pcl_search)
+if(TARGET bench_align AND PCL_REG_FOUND)
+  target_link_libraries(bench_align PRIVATE PkgConfig::PCL_REG)
+  target_compile_definitions(bench_align PRIVATE SHAFTWATCH_HAVE_PCL_REGISTRATION=1)
+endif()
+
 if(Open3D_FOUND AND OpenMP_CXX_FOUND)
   add_executable(bench_open3d bench_open3d.cpp)
   target_link_libraries(bench_open3d PRIVATE shaftwatch_core benchmark::benchmark Open3D::Open3D

@@ -1,24 +1,17 @@
 #include "core/align/CampaignAlignment.h"
 
-#include <tbb/parallel_pipeline.h>
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <chrono>
 #include <numbers>
 #include <stdexcept>
 
+#include "core/util/OrderedPipeline.h"
+#include "core/util/Statistics.h"
+
 namespace sw {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
 
 AlignmentSummary summarise(const std::vector<FrameCorrection>& frames, double seconds) {
   AlignmentSummary s;
@@ -65,70 +58,49 @@ AlignResult alignCampaign(const TsdVolume& model, const Campaign& current,
     result.scene.emplace(config.fuse.volume, config.fuse.origin.value_or(model.origin()));
 
   const std::size_t n = current.frames.size();
-  struct Item {
-    std::size_t index = 0;
-    std::unique_ptr<SensorModel> model;
-  };
-  std::size_t next = 0;
   Pose T_fix = Pose::Identity();
-  const auto tokens = static_cast<std::size_t>(2 * tbb::this_task_arena::max_concurrency());
   progress.update("aligning", 0.0);
-  tbb::parallel_pipeline(
-      tokens,
-      tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
-                                          [&](tbb::flow_control& fc) -> std::size_t {
-                                            if (next >= n || progress.isCancelRequested()) {
-                                              fc.stop();
-                                              return 0;
-                                            }
-                                            return next++;
-                                          }) &
-          tbb::make_filter<std::size_t, Item>(
-              tbb::filter_mode::parallel,
-              [&](std::size_t i) {
-                return Item{i, makeSensorModel(current, i, config.fuse)};
-              }) &
-          tbb::make_filter<Item, void>(tbb::filter_mode::serial_in_order, [&](Item item) {
-            const std::size_t i = item.index;
-            FrameCorrection f;
-            f.index = i;
-            f.T_world_sensor_estimated = current.frames[i].T_world_sensor;
-            const MotionPrior& mp = config.prior;
-            PosePrior prior;
-            prior.T_world_sensor = T_fix * f.T_world_sensor_estimated;
-            if (i == 0) {
-              prior.information =
-                  isotropicInformation(mp.initial_rotation_deg * kDeg, mp.initial_translation_m);
-            } else {
-              f.travel_m = (f.T_world_sensor_estimated.translation() -
-                            current.frames[i - 1].T_world_sensor.translation())
-                               .norm();
-              prior.information = isotropicInformation(
-                  (mp.rotation_deg + mp.rotation_deg_per_m * f.travel_m) * kDeg,
-                  mp.translation_m + mp.translation_per_m * f.travel_m);
-            }
-            f.alignment = alignFrame(model, item.model->measurements(), prior, config.frame);
-            f.T_world_sensor_corrected = f.alignment.T_world_sensor;
-            f.T_fix = f.T_world_sensor_corrected * f.T_world_sensor_estimated.inverse();
-            f.correction_m = (f.T_world_sensor_corrected.translation() -
-                              f.T_world_sensor_estimated.translation())
-                                 .norm();
-            f.correction_deg = rotationAngle(f.T_fix) / kDeg;
-            f.step_m =
-                (f.T_world_sensor_corrected.translation() - prior.T_world_sensor.translation())
-                    .norm();
-            f.step_deg =
-                rotationAngle(prior.T_world_sensor.inverse() * f.T_world_sensor_corrected) / kDeg;
-            T_fix = f.T_fix;
-            result.aligned.frames[i].T_world_sensor = f.T_world_sensor_corrected;
-            const auto estimated = toRowMajor(f.T_world_sensor_estimated);
-            result.aligned.frames[i].extra["T_world_sensor_estimated"] =
-                std::vector<double>(estimated.begin(), estimated.end());
-            if (result.scene) item.model->integrate(*result.scene, f.T_world_sensor_corrected);
-            result.frames.push_back(std::move(f));
-            progress.update("aligning",
-                            static_cast<double>(result.frames.size()) / static_cast<double>(n));
-          }));
+  forEachInOrder(
+      n, progress, [&](std::size_t i) { return makeSensorModel(current, i, config.fuse); },
+      [&](std::size_t i, std::unique_ptr<SensorModel> sensor) {
+        FrameCorrection f;
+        f.index = i;
+        f.T_world_sensor_estimated = current.frames[i].T_world_sensor;
+        const MotionPrior& mp = config.prior;
+        PosePrior prior;
+        prior.T_world_sensor = T_fix * f.T_world_sensor_estimated;
+        if (i == 0) {
+          prior.information =
+              isotropicInformation(mp.initial_rotation_deg * kDeg, mp.initial_translation_m);
+        } else {
+          f.travel_m = (f.T_world_sensor_estimated.translation() -
+                        current.frames[i - 1].T_world_sensor.translation())
+                           .norm();
+          prior.information =
+              isotropicInformation((mp.rotation_deg + mp.rotation_deg_per_m * f.travel_m) * kDeg,
+                                   mp.translation_m + mp.translation_per_m * f.travel_m);
+        }
+        f.alignment = alignFrame(model, sensor->measurements(), prior, config.frame);
+        f.T_world_sensor_corrected = f.alignment.T_world_sensor;
+        f.T_fix = f.T_world_sensor_corrected * f.T_world_sensor_estimated.inverse();
+        f.correction_m =
+            (f.T_world_sensor_corrected.translation() - f.T_world_sensor_estimated.translation())
+                .norm();
+        f.correction_deg = rotationAngle(f.T_fix) / kDeg;
+        f.step_m =
+            (f.T_world_sensor_corrected.translation() - prior.T_world_sensor.translation()).norm();
+        f.step_deg =
+            rotationAngle(prior.T_world_sensor.inverse() * f.T_world_sensor_corrected) / kDeg;
+        T_fix = f.T_fix;
+        result.aligned.frames[i].T_world_sensor = f.T_world_sensor_corrected;
+        const auto estimated = toRowMajor(f.T_world_sensor_estimated);
+        result.aligned.frames[i].extra["T_world_sensor_estimated"] =
+            std::vector<double>(estimated.begin(), estimated.end());
+        if (result.scene) sensor->integrate(*result.scene, f.T_world_sensor_corrected);
+        result.frames.push_back(std::move(f));
+        progress.update("aligning",
+                        static_cast<double>(result.frames.size()) / static_cast<double>(n));
+      });
   progress.checkCancel();
   if (result.scene) result.scene->removeUnobservedBlocks();
   result.summary =

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "core/align/CloudKdTree.h"
+#include "core/util/Statistics.h"
 
 namespace sw {
 
@@ -74,13 +75,6 @@ double diagonal(const std::vector<Eigen::Vector3f>& points) {
     hi = hi.cwiseMax(p);
   }
   return static_cast<double>((hi - lo).norm());
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
 }
 
 // Median distance from a point to its nearest other point, over an even sample. Exact
@@ -200,39 +194,6 @@ std::vector<PlaneMatch> associate(const CloudTarget::Data& target,
   return matches;
 }
 
-// Robust standard deviation (1.4826 MAD about zero) of the residuals within `width`.
-double robustSigma(const std::vector<PlaneMatch>& matches, const Pose& T, double width) {
-  std::vector<double> r;
-  r.reserve(matches.size());
-  for (const PlaneMatch& m : matches) {
-    const double a = std::abs(planeResidual(m, T));
-    if (a < width) r.push_back(a);
-  }
-  return 1.4826 * median(std::move(r));
-}
-
-struct Lever {
-  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
-  double radius_m = 1;
-};
-
-// Centroid of the matched source points in the target, and their RMS distance from it.
-Lever leverOf(const std::vector<PlaneMatch>& matches, const Pose& T) {
-  Lever l;
-  if (matches.empty()) {
-    l.pivot = T.translation();
-    return l;
-  }
-  for (const PlaneMatch& m : matches)
-    l.pivot += T * m.p_sensor.cast<double>();
-  l.pivot /= static_cast<double>(matches.size());
-  double sq = 0;
-  for (const PlaneMatch& m : matches)
-    sq += (T * m.p_sensor.cast<double>() - l.pivot).squaredNorm();
-  l.radius_m = std::max(std::sqrt(sq / static_cast<double>(matches.size())), 1e-6);
-  return l;
-}
-
 Pose translation(const Eigen::Vector3d& t) {
   Pose T = Pose::Identity();
   T.translation() = t;
@@ -329,16 +290,17 @@ CloudRegistrationResult registerClouds(const CloudTarget& target, const PointClo
     if (previous_width > width) {
       // Noisier data than the spacing suggests: a Tukey width below kernel_sigmas robust
       // standard deviations would cut into the residuals' own spread and bias the pose.
-      const double s = robustSigma(associate(tgt, points, T, previous_width), T, previous_width);
+      const double s =
+          robustResidualSigma(associate(tgt, points, T, previous_width), T, previous_width);
       width = std::clamp(config.kernel_sigmas * s, width, previous_width);
     }
     bool stage_converged = false;
     for (int it = 0; it < config.max_iterations; ++it) {
       const std::vector<PlaneMatch> matches = associate(tgt, points, T, width);
-      const Lever lever = leverOf(matches, T);
+      const Lever lever = leverOf(matches, T, 1e-6);
       const NormalEquations eq = accumulatePointToPlane(matches, T, lever.pivot, width);
       if (eq.inliers < config.min_matches) break;
-      sigma = std::max(robustSigma(matches, T, width), noise_floor_m);
+      sigma = std::max(robustResidualSigma(matches, T, width), noise_floor_m);
       const Vector6d delta = solveStep(eq, sigma, prior, T, lever.pivot, fullMotion());
       T = applyIncrement(delta, lever.pivot, T);
       ++out.iterations;
@@ -354,7 +316,7 @@ CloudRegistrationResult registerClouds(const CloudTarget& target, const PointClo
   const double final_width = width;
   out.final_kernel_m = final_width;
   const std::vector<PlaneMatch> matches = associate(tgt, points, T, final_width);
-  const Lever lever = leverOf(matches, T);
+  const Lever lever = leverOf(matches, T, 1e-6);
   double sq = 0;
   for (const PlaneMatch& m : matches) {
     const double r = planeResidual(m, T);

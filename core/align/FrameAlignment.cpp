@@ -10,6 +10,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/util/Statistics.h"
+
 namespace sw {
 namespace {
 
@@ -57,46 +59,6 @@ std::vector<PlaneMatch> associate(const TsdVolume& model, const Measurements& m,
     matches.push_back({m.point(i), cast.points_world[i], n});
   }
   return matches;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  return *mid;
-}
-
-// Robust standard deviation (1.4826 MAD about zero) of the residuals within `width`.
-double robustSigma(const std::vector<PlaneMatch>& matches, const Pose& T, double width) {
-  std::vector<double> r;
-  r.reserve(matches.size());
-  for (const PlaneMatch& m : matches) {
-    const double a = std::abs(planeResidual(m, T));
-    if (a < width) r.push_back(a);
-  }
-  return 1.4826 * median(std::move(r));
-}
-
-struct Frame {
-  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
-  double lever_m = 1;
-};
-
-// Centroid of the matched points in the world, and their RMS distance from it.
-Frame frameOf(const std::vector<PlaneMatch>& matches, const Pose& T) {
-  Frame f;
-  if (matches.empty()) {
-    f.pivot = T.translation();
-    return f;
-  }
-  for (const PlaneMatch& m : matches)
-    f.pivot += T * m.p_sensor.cast<double>();
-  f.pivot /= static_cast<double>(matches.size());
-  double sq = 0;
-  for (const PlaneMatch& m : matches)
-    sq += (T * m.p_sensor.cast<double>() - f.pivot).squaredNorm();
-  f.lever_m = std::max(std::sqrt(sq / static_cast<double>(matches.size())), 1e-3);
-  return f;
 }
 
 // Truncated squared distance of each point in the model, in units of the truncation: 0 on the
@@ -149,7 +111,7 @@ struct SearchOutcome {
 // cost at one and two steps either side of the chosen pose tells whether each direction is
 // constrained at all.
 SearchOutcome searchWeakDirections(const TsdVolume& model, const Measurements& measurements,
-                                   const NormalEquations& data, const Frame& frame, const Pose& T,
+                                   const NormalEquations& data, const Lever& lever, const Pose& T,
                                    const FrameAlignConfig& config, double extent_m) {
   SearchOutcome out;
   out.T_world_sensor = T;
@@ -164,7 +126,7 @@ SearchOutcome searchWeakDirections(const TsdVolume& model, const Measurements& m
   auto unitDisplacement = [&](const Vector6d& d) {
     double sq = 0;
     for (const Eigen::Vector3f& p : points) {
-      const Eigen::Vector3d x = T * p.cast<double>() - frame.pivot;
+      const Eigen::Vector3d x = T * p.cast<double>() - lever.pivot;
       sq += (d.head<3>().cross(x) + d.tail<3>()).squaredNorm();
     }
     const double rms = std::sqrt(sq / static_cast<double>(std::max<std::size_t>(points.size(), 1)));
@@ -179,7 +141,7 @@ SearchOutcome searchWeakDirections(const TsdVolume& model, const Measurements& m
   const int n = std::max(2, static_cast<int>(std::ceil(extent_m / step)));
   const int side = 2 * n + 1;
   auto poseAt = [&](const Pose& from, double a, double b) {
-    return applyIncrement(a * out.shift + b * out.turn, frame.pivot, from);
+    return applyIncrement(a * out.shift + b * out.turn, lever.pivot, from);
   };
   std::vector<double> base;
   fieldCosts(model, points, T, base);
@@ -220,12 +182,12 @@ SearchOutcome searchWeakDirections(const TsdVolume& model, const Measurements& m
 // How far the search looks: as far as the prior says the pose may be wrong (search_prior_sigmas
 // of its largest standard deviation, a rotation counted at the points' lever arm), at most the
 // configured extent.
-double searchExtent(const PosePrior& prior, const Frame& frame, const FrameAlignConfig& config) {
+double searchExtent(const PosePrior& prior, const Lever& lever, const FrameAlignConfig& config) {
   if (!(config.search_prior_sigmas > 0)) return config.search_extent_m;
   const Eigen::FullPivLU<Matrix6d> lu(prior.information);
   if (!lu.isInvertible()) return config.search_extent_m;
   const Vector6d variance = lu.inverse().diagonal();
-  const double rotation = std::sqrt(variance.head<3>().maxCoeff()) * frame.lever_m;
+  const double rotation = std::sqrt(variance.head<3>().maxCoeff()) * lever.radius_m;
   const double translation = std::sqrt(variance.tail<3>().maxCoeff());
   return std::min(config.search_extent_m,
                   config.search_prior_sigmas * std::max(rotation, translation));
@@ -276,7 +238,7 @@ FrameAlignment alignFrame(const TsdVolume& model, const Measurements& measuremen
   Pose T = prior.T_world_sensor;
   double previous_width = 0;
   std::vector<PlaneMatch> matches;
-  Frame frame;
+  Lever lever;
   double width = 0, sigma = config.min_noise_m;
   bool searched = config.search_extent_m <= 0;
   for (std::size_t stage_index = 0; stage_index < config.stages.size(); ++stage_index) {
@@ -286,23 +248,23 @@ FrameAlignment alignFrame(const TsdVolume& model, const Measurements& measuremen
     const bool after_search = config.search_extent_m > 0 && stage_index > config.search_after_stage;
     matches = associate(model, m, T, min_cos, after_search ? config.ray_window_m : 0.0);
     out.matches = matches.size();
-    frame = frameOf(matches, T);
+    lever = leverOf(matches, T, 1e-3);
     width = stage.kernel_width_m;
     if (previous_width > width) {
       // Noisier data than the stage expects: widen its kernel, never beyond the last stage's.
-      const double s = robustSigma(matches, T, previous_width);
+      const double s = robustResidualSigma(matches, T, previous_width);
       width = std::clamp(config.kernel_sigmas * s, width, previous_width);
     }
     previous_width = width;
     bool stage_converged = false;
     for (int it = 0; it < config.max_iterations; ++it) {
-      const NormalEquations eq = accumulatePointToPlane(matches, T, frame.pivot, width);
+      const NormalEquations eq = accumulatePointToPlane(matches, T, lever.pivot, width);
       if (eq.inliers < config.min_matches) break;
-      sigma = std::max(robustSigma(matches, T, width), config.min_noise_m);
-      const Vector6d delta = solveStep(eq, sigma, prior, T, frame.pivot, basis);
-      T = applyIncrement(delta, frame.pivot, T);
+      sigma = std::max(robustResidualSigma(matches, T, width), config.min_noise_m);
+      const Vector6d delta = solveStep(eq, sigma, prior, T, lever.pivot, basis);
+      T = applyIncrement(delta, lever.pivot, T);
       ++out.iterations;
-      if (delta.head<3>().norm() * frame.lever_m + delta.tail<3>().norm() <
+      if (delta.head<3>().norm() * lever.radius_m + delta.tail<3>().norm() <
           config.converged_step_m) {
         stage_converged = true;
         break;
@@ -313,21 +275,21 @@ FrameAlignment alignFrame(const TsdVolume& model, const Measurements& measuremen
     if (!searched && stage_index == config.search_after_stage &&
         matches.size() >= config.min_matches) {
       searched = true;
-      const NormalEquations eq = accumulatePointToPlane(matches, T, frame.pivot, width);
-      const SearchOutcome found = searchWeakDirections(model, measurements, eq, frame, T, config,
-                                                       searchExtent(prior, frame, config));
+      const NormalEquations eq = accumulatePointToPlane(matches, T, lever.pivot, width);
+      const SearchOutcome found = searchWeakDirections(model, measurements, eq, lever, T, config,
+                                                       searchExtent(prior, lever, config));
       T = found.T_world_sensor;
       out.search_moved_m = found.moved_m;
       // Directions the frame does not constrain keep the prior's value, and later stages do not
       // move along them on the noise of the normals.
       if (!found.shift_constrained) {
         out.axis_shift_held = true;
-        T = resetAlong(T, found.shift, prior, frame.pivot);
+        T = resetAlong(T, found.shift, prior, lever.pivot);
         basis = withoutDirection(basis, found.shift);
       }
       if (!found.turn_constrained) {
         out.axis_turn_held = true;
-        T = resetAlong(T, found.turn, prior, frame.pivot);
+        T = resetAlong(T, found.turn, prior, lever.pivot);
         basis = withoutDirection(basis, found.turn);
       }
     }
@@ -350,8 +312,8 @@ FrameAlignment alignFrame(const TsdVolume& model, const Measurements& measuremen
       out.rays > 0 ? static_cast<double>(inliers) / static_cast<double>(out.rays) : 0;
   out.rms_m = inliers > 0 ? std::sqrt(sq / static_cast<double>(inliers)) : 0;
   out.noise_sigma_m = sigma;
-  const NormalEquations eq = accumulatePointToPlane(matches, T, frame.pivot, width);
-  out.constraint = analyseConstraint(eq, sigma, prior, frame.lever_m, basis);
+  const NormalEquations eq = accumulatePointToPlane(matches, T, lever.pivot, width);
+  out.constraint = analyseConstraint(eq, sigma, prior, lever.radius_m, basis);
   if (inliers < config.min_matches) out.converged = false;
   return out;
 }

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/util/Statistics.h"
+
 namespace sw {
 
 Pose applyIncrement(const Vector6d& delta, const Eigen::Vector3d& pivot, const Pose& T) {
@@ -36,6 +38,32 @@ Vector6d incrementBetween(const Pose& from, const Pose& to, const Eigen::Vector3
 double planeResidual(const PlaneMatch& m, const Pose& T_world_sensor) {
   const Eigen::Vector3d x = T_world_sensor * m.p_sensor.cast<double>();
   return m.n_world.cast<double>().dot(x - m.q_world);
+}
+
+double robustResidualSigma(const std::vector<PlaneMatch>& matches, const Pose& T, double width) {
+  std::vector<double> r;
+  r.reserve(matches.size());
+  for (const PlaneMatch& m : matches) {
+    const double a = std::abs(planeResidual(m, T));
+    if (a < width) r.push_back(a);
+  }
+  return 1.4826 * median(std::move(r));
+}
+
+Lever leverOf(const std::vector<PlaneMatch>& matches, const Pose& T, double min_radius_m) {
+  Lever l;
+  if (matches.empty()) {
+    l.pivot = T.translation();
+    return l;
+  }
+  for (const PlaneMatch& m : matches)
+    l.pivot += T * m.p_sensor.cast<double>();
+  l.pivot /= static_cast<double>(matches.size());
+  double sq = 0;
+  for (const PlaneMatch& m : matches)
+    sq += (T * m.p_sensor.cast<double>() - l.pivot).squaredNorm();
+  l.radius_m = std::max(std::sqrt(sq / static_cast<double>(matches.size())), min_radius_m);
+  return l;
 }
 
 NormalEquations accumulatePointToPlane(const std::vector<PlaneMatch>& matches,

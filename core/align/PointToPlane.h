@@ -41,6 +41,18 @@ struct NormalEquations {
 // Residual of one match at T_world_sensor: n . (T p - q), metres.
 double planeResidual(const PlaneMatch& m, const Pose& T_world_sensor);
 
+// Robust standard deviation (1.4826 MAD about zero) of the residuals within `width` at T.
+double robustResidualSigma(const std::vector<PlaneMatch>& matches, const Pose& T, double width);
+
+// The centroid of the matched points at T, and their RMS distance from it (at least
+// `min_radius_m`): the pivot that keeps the normal matrix well conditioned, and the lever arm at
+// which a rotation is compared with a translation.
+struct Lever {
+  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();
+  double radius_m = 1;
+};
+Lever leverOf(const std::vector<PlaneMatch>& matches, const Pose& T, double min_radius_m);
+
 // Deterministic for any number of threads (fixed chunks, fixed order of the partial sums).
 NormalEquations accumulatePointToPlane(const std::vector<PlaneMatch>& matches,
                                        const Pose& T_world_sensor, const Eigen::Vector3d& pivot,

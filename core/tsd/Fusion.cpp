@@ -1,12 +1,10 @@
 #include "core/tsd/Fusion.h"
 
-#include <tbb/parallel_pipeline.h>
-#include <tbb/task_arena.h>
-
 #include <chrono>
 
 #include "core/campaign/CampaignCheck.h"
 #include "core/io/Tiff3D.h"
+#include "core/util/OrderedPipeline.h"
 
 namespace sw {
 
@@ -46,37 +44,23 @@ FuseResult fuseCampaign(const Campaign& campaign, const FuseConfig& config, Prog
   FuseResult result{TsdVolume(config.volume, config.origin.value_or(inspectionOrigin(campaign)))};
   const std::size_t n = campaign.frames.size();
   struct Item {
-    std::size_t index = 0;
     std::unique_ptr<SensorModel> model;
     std::size_t points = 0;
   };
-  std::size_t next = 0;
-  const auto tokens = static_cast<std::size_t>(2 * tbb::this_task_arena::max_concurrency());
   progress.update("fusing", 0.0);
-  tbb::parallel_pipeline(
-      tokens,
-      tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
-                                          [&](tbb::flow_control& fc) -> std::size_t {
-                                            if (next >= n || progress.isCancelRequested()) {
-                                              fc.stop();
-                                              return 0;
-                                            }
-                                            return next++;
-                                          }) &
-          tbb::make_filter<std::size_t, Item>(tbb::filter_mode::parallel,
-                                              [&](std::size_t i) {
-                                                Item item;
-                                                item.index = i;
-                                                item.model = makeSensorModel(campaign, i, config,
-                                                                             &item.points);
-                                                return item;
-                                              }) &
-          tbb::make_filter<Item, void>(tbb::filter_mode::serial_in_order, [&](Item item) {
-            item.model->integrate(result.volume, campaign.frames[item.index].T_world_sensor);
-            result.points += item.points;
-            ++result.frames;
-            progress.update("fusing", static_cast<double>(result.frames) / static_cast<double>(n));
-          }));
+  forEachInOrder(
+      n, progress,
+      [&](std::size_t i) {
+        Item item;
+        item.model = makeSensorModel(campaign, i, config, &item.points);
+        return item;
+      },
+      [&](std::size_t i, Item item) {
+        item.model->integrate(result.volume, campaign.frames[i].T_world_sensor);
+        result.points += item.points;
+        ++result.frames;
+        progress.update("fusing", static_cast<double>(result.frames) / static_cast<double>(n));
+      });
   progress.checkCancel();
   result.volume.removeUnobservedBlocks();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

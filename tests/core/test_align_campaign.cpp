@@ -77,6 +77,7 @@ TEST(CampaignAlignment, ReferenceImportedFromOneWorldCloud) {
 TEST(CampaignAlignment, CorrectionIsAppliedOnTheLeftInTheWorldFrame) {
   sim::SimConfig config = sim::presetConfig("demo", 2);
   config.shaft_length_m = 6;
+  config.changes.clear();  // they lie deeper
   const AlignedScene a = test::simulateAndAlign(config, "demo 6 m");
   ASSERT_FALSE(a.result.frames.empty());
   for (const FrameCorrection& f : a.result.frames) {
