@@ -33,6 +33,11 @@ json parameters(const AlignConfig& c) {
           {"search_min_gain", f.search_min_gain},
           {"search_significance", f.search_significance},
           {"max_incidence_deg", f.max_incidence_deg},
+          {"ray_window_m", f.ray_window_m},
+          {"kernel_sigmas", f.kernel_sigmas},
+          {"converged_step_m", f.converged_step_m},
+          {"min_noise_m", f.min_noise_m},
+          {"up_world", {f.up_world.x(), f.up_world.y(), f.up_world.z()}},
           {"min_matches", f.min_matches},
           {"prior",
            {{"translation_m", p.translation_m},
@@ -95,6 +100,7 @@ json alignmentToJson(const AlignResult& result, const AlignConfig& config,
            {{"frames", s.frames},
             {"converged", s.converged},
             {"degenerate", s.degenerate},
+            {"without_overlap", s.without_overlap},
             {"max_correction_m", s.max_correction_m},
             {"max_correction_deg", s.max_correction_deg},
             {"max_correction_frame", s.max_correction_frame},
@@ -109,9 +115,16 @@ json alignmentToJson(const AlignResult& result, const AlignConfig& config,
 Campaign campaignReferencedFrom(const Campaign& campaign, const std::filesystem::path& directory) {
   namespace fs = std::filesystem;
   Campaign out = campaign;
-  const fs::path target = fs::weakly_canonical(fs::absolute(directory));
+  // weakly_canonical resolves links and "..", so the relative path is right wherever DIR is;
+  // where it cannot (a permission problem), the plain absolute path serves.
+  auto resolved = [](const fs::path& p) {
+    std::error_code ec;
+    fs::path r = fs::weakly_canonical(fs::absolute(p), ec);
+    return ec ? fs::absolute(p).lexically_normal() : r;
+  };
+  const fs::path target = resolved(directory);
   for (std::size_t i = 0; i < out.frames.size(); ++i) {
-    const fs::path frame = fs::weakly_canonical(fs::absolute(campaign.framePath(i)));
+    const fs::path frame = resolved(campaign.framePath(i));
     const fs::path relative = frame.lexically_relative(target);
     out.frames[i].file = (relative.empty() ? frame : relative).generic_string();
   }

@@ -21,6 +21,7 @@ AlignmentSummary summarise(const std::vector<FrameCorrection>& frames, double se
   for (const FrameCorrection& f : frames) {
     s.converged += f.alignment.converged ? 1 : 0;
     s.degenerate += f.alignment.degenerate() ? 1 : 0;
+    s.without_overlap += f.alignment.iterations == 0 ? 1 : 0;
     if (f.correction_m > s.max_correction_m) {
       s.max_correction_m = f.correction_m;
       s.max_correction_frame = f.index;
@@ -93,9 +94,13 @@ AlignResult alignCampaign(const TsdVolume& model, const Campaign& current,
             rotationAngle(prior.T_world_sensor.inverse() * f.T_world_sensor_corrected) / kDeg;
         T_fix = f.T_fix;
         result.aligned.frames[i].T_world_sensor = f.T_world_sensor_corrected;
-        const auto estimated = toRowMajor(f.T_world_sensor_estimated);
-        result.aligned.frames[i].extra["T_world_sensor_estimated"] =
-            std::vector<double>(estimated.begin(), estimated.end());
+        // The navigation's pose is kept; a campaign aligned before keeps its original one.
+        nlohmann::json& extra = result.aligned.frames[i].extra;
+        if (!extra.contains("T_world_sensor_estimated")) {
+          const auto estimated = toRowMajor(f.T_world_sensor_estimated);
+          extra["T_world_sensor_estimated"] =
+              std::vector<double>(estimated.begin(), estimated.end());
+        }
         if (result.scene) sensor->integrate(*result.scene, f.T_world_sensor_corrected);
         result.frames.push_back(std::move(f));
         progress.update("aligning",

@@ -60,6 +60,7 @@ struct FrameCorrection {
 
 struct AlignmentSummary {
   std::size_t frames = 0, converged = 0, degenerate = 0;
+  std::size_t without_overlap = 0;  // frames that never had enough matches: the prior's pose
   double max_correction_m = 0, max_correction_deg = 0;
   std::size_t max_correction_frame = 0;
   double final_correction_m = 0, final_correction_deg = 0;

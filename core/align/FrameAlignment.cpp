@@ -7,6 +7,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -62,15 +63,15 @@ std::vector<PlaneMatch> associate(const TsdVolume& model, const Measurements& m,
 }
 
 // Truncated squared distance of each point in the model, in units of the truncation: 0 on the
-// surface, 1 where no observed surface is near.
+// surface, 1 in observed free space or rock. NaN where the model has no observation.
 void fieldCosts(const TsdVolume& model, const std::vector<Eigen::Vector3f>& points_sensor,
                 const Pose& T_world_sensor, std::vector<double>& out) {
   out.resize(points_sensor.size());
   for (std::size_t i = 0; i < points_sensor.size(); ++i) {
     const Eigen::Vector3d x = T_world_sensor * points_sensor[i].cast<double>();
     const Voxel v = model.voxel(model.nearestVoxel(model.toVolume(x)));
-    const double d = v.observed() ? std::min(std::abs(static_cast<double>(v.tsd())), 1.0) : 1.0;
-    out[i] = d * d;
+    const double d = std::min(std::abs(static_cast<double>(v.tsd())), 1.0);
+    out[i] = v.observed() ? d * d : std::numeric_limits<double>::quiet_NaN();
   }
 }
 
@@ -81,15 +82,22 @@ struct Comparison {
   double gain_sigmas = 0;
 };
 
+// Only points the model observed at the base pose are scored, and a candidate that moves one
+// where the model has no observation pays the full cost: near the end of the reference's
+// coverage, moving points onto the wall it did observe must not look like a better fit.
 Comparison compare(const std::vector<double>& base, const std::vector<double>& candidate) {
   double sum_c = 0, sum_d = 0, sum_dd = 0;
+  std::size_t scored = 0;
   for (std::size_t i = 0; i < base.size(); ++i) {
-    const double d = base[i] - candidate[i];
-    sum_c += candidate[i];
+    if (std::isnan(base[i])) continue;
+    const double c = std::isnan(candidate[i]) ? 1.0 : candidate[i];
+    const double d = base[i] - c;
+    sum_c += c;
     sum_d += d;
     sum_dd += d * d;
+    ++scored;
   }
-  const auto n = static_cast<double>(std::max<std::size_t>(base.size(), 1));
+  const auto n = static_cast<double>(std::max<std::size_t>(scored, 1));
   const double mean = sum_d / n;
   const double se = std::sqrt(std::max(sum_dd / n - mean * mean, 0.0) / n);
   return {sum_c / n, se > 0 ? mean / se : 0.0};
@@ -97,7 +105,7 @@ Comparison compare(const std::vector<double>& base, const std::vector<double>& c
 
 struct SearchOutcome {
   Pose T_world_sensor;
-  double moved_m = 0;
+  double shift_m = 0, turn_m = 0;  // how far the chosen candidate moves the points, each way
   // Unit-displacement directions (delta space) searched, and whether the cost shows a minimum
   // along each: a direction without one is not constrained by this frame.
   Vector6d shift = Vector6d::Zero(), turn = Vector6d::Zero();
@@ -115,6 +123,7 @@ SearchOutcome searchWeakDirections(const TsdVolume& model, const Measurements& m
                                    const FrameAlignConfig& config, double extent_m) {
   SearchOutcome out;
   out.T_world_sensor = T;
+
   const Measurements sample = thinned(measurements, config.search_points);
   std::vector<Eigen::Vector3f> points(sample.size());
   for (std::size_t i = 0; i < sample.size(); ++i)
@@ -160,19 +169,24 @@ SearchOutcome searchWeakDirections(const TsdVolume& model, const Measurements& m
   }
   const double a = (static_cast<int>(best) / side - n) * step;
   const double b = (static_cast<int>(best) % side - n) * step;
-  out.moved_m = std::hypot(a, b);
+  out.shift_m = a;
+  out.turn_m = b;
   out.T_world_sensor = poseAt(T, a, b);
 
   // Is there a minimum along each direction? Neighbours one and two steps away must fit
   // significantly worse than the chosen pose.
   fieldCosts(model, points, out.T_world_sensor, base);
-  auto constrained = [&](double da, double db) {
-    for (double k : {-2.0, -1.0, 1.0, 2.0}) {
+  auto worseOn = [&](double sign, double da, double db) {
+    for (double k : {1.0, 2.0}) {
       std::vector<double> c;
-      fieldCosts(model, points, poseAt(out.T_world_sensor, k * da, k * db), c);
+      fieldCosts(model, points, poseAt(out.T_world_sensor, sign * k * da, sign * k * db), c);
       if (-compare(base, c).gain_sigmas > config.search_significance) return true;
     }
     return false;
+  };
+  // A minimum needs both sides to rise: at the edge of the reference's coverage only one does.
+  auto constrained = [&](double da, double db) {
+    return worseOn(-1, da, db) && worseOn(1, da, db);
   };
   out.shift_constrained = constrained(step, 0);
   out.turn_constrained = constrained(0, step);
@@ -240,13 +254,13 @@ FrameAlignment alignFrame(const TsdVolume& model, const Measurements& measuremen
   std::vector<PlaneMatch> matches;
   Lever lever;
   double width = 0, sigma = config.min_noise_m;
-  bool searched = config.search_extent_m <= 0;
+  bool search_ran = false;
   for (std::size_t stage_index = 0; stage_index < config.stages.size(); ++stage_index) {
     const AlignStage& stage = config.stages[stage_index];
     const Measurements m = thinned(measurements, stage.max_rays);
     out.rays = m.size();
-    const bool after_search = config.search_extent_m > 0 && stage_index > config.search_after_stage;
-    matches = associate(model, m, T, min_cos, after_search ? config.ray_window_m : 0.0);
+    // Once the search has run, the pose is centimetres from right: march only near each range.
+    matches = associate(model, m, T, min_cos, search_ran ? config.ray_window_m : 0.0);
     out.matches = matches.size();
     lever = leverOf(matches, T, 1e-3);
     width = stage.kernel_width_m;
@@ -272,14 +286,15 @@ FrameAlignment alignFrame(const TsdVolume& model, const Measurements& measuremen
     }
     // The coarse stages only bring the pose into the fine stages' reach; they need not settle.
     out.converged = stage_converged;
-    if (!searched && stage_index == config.search_after_stage &&
+    if (config.search_extent_m > 0 && stage_index == config.search_after_stage &&
         matches.size() >= config.min_matches) {
-      searched = true;
+      search_ran = true;
       const NormalEquations eq = accumulatePointToPlane(matches, T, lever.pivot, width);
       const SearchOutcome found = searchWeakDirections(model, measurements, eq, lever, T, config,
                                                        searchExtent(prior, lever, config));
       T = found.T_world_sensor;
-      out.search_moved_m = found.moved_m;
+      out.search_moved_m = std::hypot(found.shift_constrained ? found.shift_m : 0.0,
+                                      found.turn_constrained ? found.turn_m : 0.0);
       // Directions the frame does not constrain keep the prior's value, and later stages do not
       // move along them on the noise of the normals.
       if (!found.shift_constrained) {

@@ -80,10 +80,10 @@ struct FrameAlignment {
   double rms_m = 0;                        // RMS residual of the inliers, after the last step
   double noise_sigma_m = 0;                // robust residual scale used to weigh the data
   double kernel_width_m = 0;               // last stage's kernel width
-  int iterations = 0;                      // over all stages
+  int iterations = 0;                      // over all stages; 0: no overlap, the prior's pose
   bool converged = false;        // the last stage ended on a small step, with enough inliers
   Constraint constraint;         // at the aligned pose, last stage
-  double search_moved_m = 0;     // how far the weak-direction search moved the points (0: not)
+  double search_moved_m = 0;     // how far the search moved the points, in directions not held
   bool axis_shift_held = false;  // the search found no minimum along the axis: held at the prior
   bool axis_turn_held = false;   // ... nor about it
   bool degenerate() const {

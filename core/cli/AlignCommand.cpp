@@ -1,6 +1,7 @@
 // shaftwatch align REFERENCE CURRENT --out DIR [--voxel M] [--projection NAME] [--free-tilt]
 //                                          [--search M] [--scene VOLUME]
 #include <cstdio>
+#include <stdexcept>
 
 #include "core/align/AlignmentFile.h"
 #include "core/align/CampaignAlignment.h"
@@ -60,7 +61,16 @@ int runAlign(const std::vector<std::string>& args, Progress& progress) {
   const std::filesystem::path reference_path = a.positional()[0];
   const std::filesystem::path current_path = a.positional()[1];
   const auto scene_path = a.value("--scene");
-  if (scene_path) checkOutputFile("--scene", *scene_path);
+  if (scene_path) {
+    // DIR is replaced as a whole when the alignment is done; a scene inside it would go with it.
+    const auto inside = std::filesystem::absolute(*scene_path)
+                            .lexically_normal()
+                            .lexically_relative(std::filesystem::absolute(out).lexically_normal());
+    if (!inside.empty() && *inside.begin() != "..")
+      throw UsageError("--scene " + *scene_path + " must not be inside --out " + out.string() +
+                       ", which is replaced as a whole");
+    checkOutputFile("--scene", *scene_path);
+  }
 
   AlignConfig config;
   config.fuse.projection = projectionOption(a);
@@ -83,9 +93,16 @@ int runAlign(const std::vector<std::string>& args, Progress& progress) {
   FuseConfig reference_fuse = config.fuse;
   TsdVolume model =
       referenceModel(reference_path, a, reference_fuse, &reference_described, progress);
+  if (model.blockCount() == 0)
+    throw InputError(displayName(reference_path), "has no observed surface to align against");
   config.fuse.volume = model.config();  // the Scenespace matches the Modelspace
   config.fuse.origin = model.origin();
   AlignResult r = alignCampaign(model, current, config, progress);
+  if (r.summary.without_overlap == r.summary.frames)
+    throw std::runtime_error("no frame of " + displayName(current_path) + " overlaps " +
+                             displayName(reference_path) +
+                             ": every ray missed the reference's surface. Are they the same "
+                             "shaft, in the same world coordinates?");
 
   r.aligned = campaignReferencedFrom(r.aligned, out);
   saveCampaign(r.aligned, staged.path());
@@ -116,11 +133,16 @@ int runAlign(const std::vector<std::string>& args, Progress& progress) {
       s.median_rms_m * 1e3, s.median_inlier_ratio * 100, s.converged, s.frames, s.degenerate);
   std::printf("  wrote %s and %s\n", (out / "campaign.json").string().c_str(),
               (out / "alignment.json").string().c_str());
-  if (s.converged < s.frames)
+  if (s.without_overlap > 0)
     std::fprintf(stderr,
-                 "shaftwatch align: %zu of %zu frames did not converge and keep the pose the "
-                 "motion prior carried forward; see \"converged\" in alignment.json\n",
-                 s.frames - s.converged, s.frames);
+                 "shaftwatch align: %zu of %zu frames do not overlap the reference and keep the "
+                 "correction carried forward from the frames before\n",
+                 s.without_overlap, s.frames);
+  if (s.converged + s.without_overlap < s.frames)
+    std::fprintf(stderr,
+                 "shaftwatch align: %zu of %zu frames did not settle (the last stage ran out of "
+                 "iterations or inliers); see \"converged\" and \"rms_m\" in alignment.json\n",
+                 s.frames - s.converged - s.without_overlap, s.frames);
   return 0;
 }
 

@@ -136,6 +136,13 @@ TEST_F(AlignCli, BadInputIsRefusedBeforeAnyWork) {
   EXPECT_TRUE(contains(r.err, "is a volume file with its own voxel size")) << r.err;
   EXPECT_FALSE(fs::exists(path("y")));
 
+  // The scene must not go inside DIR, which is replaced as a whole.
+  r = runCommand(exe() + " align --quiet " + sim("reference").string() + " " +
+                 sim("current").string() + " --out " + path("w").string() + " --scene " +
+                 (path("w") / "scene.swvol").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(contains(r.err, "must not be inside --out")) << r.err;
+
   // A reference that is neither a campaign nor a volume.
   test::writeFile(path("junk.swvol"), "not a volume at all");
   r = runCommand(exe() + " align --quiet " + path("junk.swvol").string() + " " +
@@ -143,6 +150,22 @@ TEST_F(AlignCli, BadInputIsRefusedBeforeAnyWork) {
   EXPECT_EQ(r.status, 2);
   EXPECT_TRUE(contains(r.err, "junk.swvol")) << r.err;
   EXPECT_FALSE(fs::exists(path("z")));
+}
+
+// A reference from another place (here: the same frames a kilometre east) shares nothing with
+// the current campaign: that is a failure, not an alignment that changed nothing.
+TEST_F(AlignCli, NoOverlapAtAllIsAFailure) {
+  Campaign elsewhere = loadCampaign(sim("reference"));
+  for (std::size_t i = 0; i < elsewhere.frames.size(); ++i) {
+    elsewhere.frames[i].file = fs::absolute(elsewhere.framePath(i)).string();
+    elsewhere.frames[i].T_world_sensor.translation().x() += 1000;
+  }
+  saveCampaign(elsewhere, path("elsewhere"));
+  const CommandResult r = runCommand(exe() + " align --quiet " + path("elsewhere").string() + " " +
+                                     sim("current").string() + " --out " + path("far").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(contains(r.err, "overlaps")) << r.err;
+  EXPECT_FALSE(fs::exists(path("far")));
 }
 
 }  // namespace

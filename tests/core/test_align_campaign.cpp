@@ -72,6 +72,37 @@ TEST(CampaignAlignment, ReferenceImportedFromOneWorldCloud) {
   expectOnTarget(a);
 }
 
+// A current campaign that runs past the end of the reference: frames near the edge of the
+// reference's coverage are not pulled along the axis onto the wall it did observe, and frames
+// beyond it keep the correction carried forward.
+TEST(CampaignAlignment, FramesBeyondTheReferencesEndAreNotPulledToIt) {
+  sim::SimConfig config = sim::presetConfig("demo", 6);
+  config.shaft_length_m = 16;
+  config.changes.clear();
+  auto upper_half = [](const std::filesystem::path& simulation) {
+    Campaign reference = loadCampaign(simulation / "reference");
+    reference.frames.resize(reference.frames.size() / 2);  // 1 m to about 8.5 m deep
+    return fuseCampaign(reference, FuseConfig{}).volume;
+  };
+  const AlignedScene a =
+      test::simulateAndAlign(config, "demo past the reference's end", {}, upper_half);
+  double worst_axial = 0;
+  for (const FrameCorrection& f : a.result.frames) {
+    const double depth = -f.T_world_sensor_estimated.translation().z();
+    if (depth > 11) continue;  // the reference's reach ends near 8.5 + 3.6 m
+    const Eigen::Vector3d e =
+        f.T_world_sensor_corrected.translation() - a.target[f.index].translation();
+    worst_axial = std::max(worst_axial, std::abs(e.z()));
+    EXPECT_LT(e.norm(), 0.03) << "frame " << f.index << " at " << depth << " m";
+  }
+  std::printf(
+      "largest axial error within the reference's reach: %.1f mm; %zu frames without "
+      "overlap\n",
+      worst_axial * 1e3, a.result.summary.without_overlap);
+  EXPECT_LT(worst_axial, 0.02);
+  EXPECT_GT(a.result.summary.without_overlap, 0u);
+}
+
 // The corrected poses follow T_corrected = T_fix * T_estimated (DESIGN.md), and the aligned
 // campaign carries them with the navigation's pose kept beside.
 TEST(CampaignAlignment, CorrectionIsAppliedOnTheLeftInTheWorldFrame) {
