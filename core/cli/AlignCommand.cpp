@@ -8,6 +8,7 @@
 #include "core/campaign/Campaign.h"
 #include "core/cli/Args.h"
 #include "core/cli/Commands.h"
+#include "core/cli/CommonOptions.h"
 #include "core/tsd/Fusion.h"
 #include "core/tsd/VolumeFile.h"
 #include "core/util/Error.h"
@@ -15,13 +16,6 @@
 
 namespace sw::cli {
 namespace {
-
-PointsProjection projectionOption(const Args& a) {
-  const auto p = a.value("--projection");
-  if (!p || *p == "cube-map") return PointsProjection::CubeMap;
-  if (*p == "cylindrical") return PointsProjection::Cylindrical;
-  throw UsageError("--projection must be cube-map or cylindrical, not " + quotedToken(*p));
-}
 
 // The Modelspace: a volume file as it is, or a campaign fused here.
 TsdVolume referenceModel(const std::filesystem::path& path, const Args& a, const FuseConfig& fuse,

@@ -5,6 +5,7 @@
 #include "core/campaign/Campaign.h"
 #include "core/cli/Args.h"
 #include "core/cli/Commands.h"
+#include "core/cli/CommonOptions.h"
 #include "core/tsd/Fusion.h"
 #include "core/tsd/VolumeFile.h"
 #include "core/util/Error.h"
@@ -30,14 +31,7 @@ int runFuse(const std::vector<std::string>& args, Progress& progress) {
   v.free_space_m = a.number("--free-space", v.truncation_m, v.truncation_m, 10.0);
   v.max_weight = static_cast<int>(a.integer("--max-weight", v.max_weight, 1, 65535));
   v.color = a.flag("--color");
-  if (const auto p = a.value("--projection")) {
-    if (*p == "cube-map")
-      config.projection = PointsProjection::CubeMap;
-    else if (*p == "cylindrical")
-      config.projection = PointsProjection::Cylindrical;
-    else
-      throw UsageError("--projection must be cube-map or cylindrical, not " + quotedToken(*p));
-  }
+  config.projection = projectionOption(a);
   config.cylindrical.slice_height_m = a.number("--slice-height", 0.0, 0.001, 10.0);
   const std::filesystem::path out = a.required("--out");
   checkOutputFile("--out", out);

@@ -16,14 +16,11 @@ namespace {
 namespace fs = std::filesystem;
 
 using test::CommandResult;
+using test::contains;
 using test::runCommand;
 
 std::string exe() {
   return SHAFTWATCH_EXE;
-}
-
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
 }
 
 // A 7 m stretch of the demo shaft (13 frames each), made once per test process.

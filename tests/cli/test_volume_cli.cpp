@@ -18,6 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 using test::CommandResult;
+using test::contains;
 using test::runCommand;
 
 std::string exe() {
@@ -26,10 +27,6 @@ std::string exe() {
 
 std::size_t lineCount(const std::string& s) {
   return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
-}
-
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
 }
 
 // The files directly in a directory, for "nothing else was left behind".

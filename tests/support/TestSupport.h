@@ -38,4 +38,8 @@ struct CommandResult {
 };
 CommandResult runCommand(const std::string& command_line);
 
+inline bool contains(const std::string& haystack, const std::string& needle) {
+  return haystack.find(needle) != std::string::npos;
+}
+
 }  // namespace sw::test
