@@ -8,8 +8,7 @@ namespace {
 using nlohmann::json;
 
 json pose(const Pose& T) {
-  const auto m = toRowMajor(T);
-  return json(std::vector<double>(m.begin(), m.end()));
+  return toRowMajor(T);
 }
 
 // JSON has no infinity: an unconstrained quantity is written as null.

@@ -96,11 +96,8 @@ AlignResult alignCampaign(const TsdVolume& model, const Campaign& current,
         result.aligned.frames[i].T_world_sensor = f.T_world_sensor_corrected;
         // The navigation's pose is kept; a campaign aligned before keeps its original one.
         nlohmann::json& extra = result.aligned.frames[i].extra;
-        if (!extra.contains("T_world_sensor_estimated")) {
-          const auto estimated = toRowMajor(f.T_world_sensor_estimated);
-          extra["T_world_sensor_estimated"] =
-              std::vector<double>(estimated.begin(), estimated.end());
-        }
+        if (!extra.contains("T_world_sensor_estimated"))
+          extra["T_world_sensor_estimated"] = toRowMajor(f.T_world_sensor_estimated);
         if (result.scene) sensor->integrate(*result.scene, f.T_world_sensor_corrected);
         result.frames.push_back(std::move(f));
         progress.update("aligning",

@@ -11,6 +11,7 @@
 #include "core/io/PointCloudIO.h"
 #include "core/util/Error.h"
 #include "core/util/FileIO.h"
+#include "core/util/Statistics.h"
 
 namespace sw {
 namespace {
@@ -58,10 +59,7 @@ std::optional<Circle> fitCircleRobust(const std::vector<Eigen::Vector2d>& pts) {
   for (int iteration = 0; iteration < 4 && c; ++iteration) {
     for (std::size_t i = 0; i < pts.size(); ++i)
       residual[i] = std::abs((pts[i] - c->center).norm() - c->radius);
-    std::vector<double> sorted = residual;
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
-                     sorted.end());
-    const double mad = sorted[sorted.size() / 2];
+    const double mad = median(residual);
     const double limit = std::max(3.0 * 1.4826 * mad, 0.01);  // metres
     for (std::size_t i = 0; i < pts.size(); ++i)
       use[i] = residual[i] <= limit ? 1 : 0;
