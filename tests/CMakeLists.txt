@@ -7,7 +7,8 @@ set(SHAFTWATCH_REAL_DATA "${PROJECT_SOURCE_DIR}/../shared/data/real")
 # Unit tests of core: one executable, one ctest entry per test.
 file(GLOB core_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 add_executable(shaftwatch_core_tests ${core_test_sources} support/TestSupport.cpp
-  support/ShaftScenes.cpp support/AlignScenes.cpp)
+  support/ShaftScenes.cpp support/AlignScenes.cpp support/ChangeScenes.cpp
+  support/ChangeScorer.cpp)
 target_include_directories(shaftwatch_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # OpenCV decodes the PNGs the slice renderer writes and the real RGB-D depth images.
 target_link_libraries(shaftwatch_core_tests PRIVATE shaftwatch_core GTest::gtest GTest::gtest_main
@@ -31,7 +32,7 @@ gtest_discover_tests(shaftwatch_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 # `scripts/test --slow` runs it.
 file(GLOB slow_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/slow/*.cpp)
 add_executable(shaftwatch_slow_tests ${slow_test_sources} support/TestSupport.cpp
-  support/AlignScenes.cpp)
+  support/AlignScenes.cpp support/ChangeScenes.cpp support/ChangeScorer.cpp)
 target_include_directories(shaftwatch_slow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shaftwatch_slow_tests PRIVATE shaftwatch_core GTest::gtest GTest::gtest_main)
 target_compile_definitions(shaftwatch_slow_tests PRIVATE

@@ -44,10 +44,14 @@ const std::vector<Command>& commands() {
        "align REFERENCE CURRENT --out DIR [--voxel M] [--projection cube-map|cylindrical]\n"
        "                   [--free-tilt] [--search M] [--scene VOLUME]",
        "correct the drift of CURRENT against REFERENCE (a campaign or a volume)", &runAlign, ""},
-      {"diff", "diff REFERENCE CURRENT --out changes.json", "compare two volumes or campaigns",
-       nullptr, "change detection (issue 5)"},
-      {"inspect", "inspect REFERENCE CURRENT --out DIR", "fuse, align, fuse, compare", nullptr,
-       "change detection (issue 5)"},
+      {"diff",
+       "diff REFERENCE CURRENT --out changes.json [--threshold M] [--registration M]\n"
+       "                   [--min-area M2] [--voxel M] [--projection cube-map|cylindrical]",
+       "compare two volumes, or two campaigns already aligned", &runDiff, ""},
+      {"inspect",
+       "inspect REFERENCE CURRENT --out DIR [--threshold M] [--registration M]\n"
+       "                   [--min-area M2] [--voxel M] [--projection cube-map|cylindrical]",
+       "fuse, align, fuse and compare; resumes in DIR", &runInspect, ""},
       {"report", "report PROJECT_OR_DIR --out report.pdf", "write the inspection report", nullptr,
        "projects and reports (issue 7)"},
   };

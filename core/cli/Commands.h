@@ -16,5 +16,7 @@ int runFuse(const std::vector<std::string>& args, Progress& progress);
 int runMesh(const std::vector<std::string>& args, Progress& progress);
 int runSlice(const std::vector<std::string>& args, Progress& progress);
 int runAlign(const std::vector<std::string>& args, Progress& progress);
+int runDiff(const std::vector<std::string>& args, Progress& progress);
+int runInspect(const std::vector<std::string>& args, Progress& progress);
 
 }  // namespace sw::cli

@@ -13,22 +13,23 @@
 namespace sw::cli {
 
 int runFuse(const std::vector<std::string>& args, Progress& progress) {
-  const Args a(
-      args,
-      {{"--out", "VOLUME", "volume file to write (.swvol)"},
-       {"--voxel", "M", "voxel size, metres (0.02)"},
-       {"--truncation", "M", "truncation distance, metres (3 voxels)"},
-       {"--free-space", "M", "free space carved in front of surfaces, metres (truncation)"},
-       {"--max-weight", "N", "cap of the running average (32)"},
-       {"--projection", "NAME", "points campaigns: cube-map (default) or cylindrical"},
-       {"--slice-height", "M", "cylindrical projection: slice height (voxel size)"},
-       {"--color", "", "also fuse the colour of the points"}},
-      1, 1);
+  const Args a(args,
+               {{"--out", "VOLUME", "volume file to write (.swvol)"},
+                {"--voxel", "M", "voxel size, metres (0.02)"},
+                {"--truncation", "M", "truncation distance, metres (3 voxels)"},
+                {"--free-space", "M",
+                 "free space carved in front of surfaces, metres (truncation + 7 voxels)"},
+                {"--max-weight", "N", "cap of the running average (32)"},
+                {"--projection", "NAME", "points campaigns: cube-map (default) or cylindrical"},
+                {"--slice-height", "M", "cylindrical projection: slice height (voxel size)"},
+                {"--color", "", "also fuse the colour of the points"}},
+               1, 1);
   FuseConfig config;
   VolumeConfig& v = config.volume;
   v.voxel_size_m = a.number("--voxel", v.voxel_size_m, 0.001, 1.0);
   v.truncation_m = a.number("--truncation", 3 * v.voxel_size_m, v.voxel_size_m, 10.0);
-  v.free_space_m = a.number("--free-space", v.truncation_m, v.truncation_m, 10.0);
+  v.free_space_m = a.number("--free-space", defaultFreeSpaceBand(v.voxel_size_m, v.truncation_m),
+                            v.truncation_m, 10.0);
   v.max_weight = static_cast<int>(a.integer("--max-weight", v.max_weight, 1, 65535));
   v.color = a.flag("--color");
   config.projection = projectionOption(a);

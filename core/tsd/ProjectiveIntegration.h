@@ -132,6 +132,55 @@ inline void updateColor(std::array<std::uint8_t, 3>& c, const std::uint8_t* rgb,
     c[k] = static_cast<std::uint8_t>((c[k] * w + rgb[k] + (w + 1) / 2) / (w + 1));
 }
 
+// The box (volume frame) holding the sensor origin and the bulk of the samples: the 0.5 % at
+// each end of every axis are left out, so that a few stray far points (outliers, reflections)
+// cannot blow up the region scanned for free space.
+inline void robustSampleBox(std::span<const Eigen::Vector3f> samples_sensor,
+                            const Pose& T_volume_sensor, Eigen::Vector3f* box_min,
+                            Eigen::Vector3f* box_max) {
+  const Eigen::Matrix3f R = T_volume_sensor.linear().cast<float>();
+  const Eigen::Vector3f t = T_volume_sensor.translation().cast<float>();
+  *box_min = *box_max = t;
+  if (samples_sensor.empty()) return;
+  const std::size_t stride = std::max<std::size_t>(1, samples_sensor.size() / 20000);
+  std::array<std::vector<float>, 3> axis;
+  for (std::size_t i = 0; i < samples_sensor.size(); i += stride) {
+    const Eigen::Vector3f p = R * samples_sensor[i] + t;
+    if (!p.allFinite()) continue;
+    for (int k = 0; k < 3; ++k)
+      axis[static_cast<std::size_t>(k)].push_back(p[k]);
+  }
+  for (int k = 0; k < 3; ++k) {
+    std::vector<float>& v = axis[static_cast<std::size_t>(k)];
+    if (v.empty()) return;
+    const std::size_t cut = v.size() / 200;
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(cut), v.end());
+    const float lo = v[cut];
+    std::nth_element(v.begin(), v.end() - 1 - static_cast<std::ptrdiff_t>(cut), v.end());
+    const float hi = v[v.size() - 1 - cut];
+    (*box_min)[k] = std::min((*box_min)[k], lo);
+    (*box_max)[k] = std::max((*box_max)[k], hi);
+  }
+}
+
+// Marks the free-space cells (FreeSpace.h) this frame saw through.
+template <class Projector>
+void markSeenThrough(TsdVolume& volume, const Pose& T_sensor_volume, const Projector& projector,
+                     std::span<const Eigen::Vector3f> samples_sensor, const Pose& T_volume_sensor) {
+  Eigen::Vector3f box_min, box_max;
+  robustSampleBox(samples_sensor, T_volume_sensor, &box_min, &box_max);
+  const Eigen::Matrix3f R = T_sensor_volume.linear().cast<float>();
+  const Eigen::Vector3f t = T_sensor_volume.translation().cast<float>();
+  const float margin = volume.truncation();
+  markFreeCells(volume.freeSpace(), volume.voxelSize(), box_min, box_max,
+                [&](const Eigen::Vector3f& p_volume) -> std::uint8_t {
+                  float sd;
+                  int pixel;
+                  if (!projector.measure(R * p_volume + t, &sd, &pixel)) return 0;
+                  return sd > margin ? 2 : 1;
+                });
+}
+
 template <class Projector>
 void integrateProjective(TsdVolume& volume, const Pose& T_world_sensor, const Projector& projector,
                          std::span<const Eigen::Vector3f> samples_sensor, bool horizontal_rays) {
@@ -179,6 +228,7 @@ void integrateProjective(TsdVolume& volume, const Pose& T_world_sensor, const Pr
                         }
                       }
                     });
+  markSeenThrough(volume, T_sensor_volume, projector, samples_sensor, T_volume_sensor);
 }
 
 }  // namespace sw::detail

@@ -228,7 +228,8 @@ std::optional<float> TsdVolume::interpolate(const Eigen::Vector3f& p_volume,
 
 std::size_t TsdVolume::memoryBytes() const {
   return chunks_.size() * sizeof(Chunk) + color_chunks_.size() * sizeof(ColorChunk) +
-         table_.size() * sizeof(TableEntry) + keys_.capacity() * sizeof(BlockIndex);
+         table_.size() * sizeof(TableEntry) + keys_.capacity() * sizeof(BlockIndex) +
+         free_space_.memoryBytes();
 }
 
 std::size_t TsdVolume::observedVoxelCount() const {
@@ -244,7 +245,8 @@ bool TsdVolume::identical(const TsdVolume& other) const {
   const VolumeConfig& b = other.config_;
   if (a.voxel_size_m != b.voxel_size_m || a.truncation_m != b.truncation_m ||
       a.free_space_m != b.free_space_m || a.max_weight != b.max_weight || a.color != b.color ||
-      origin_ != other.origin_ || blockCount() != other.blockCount())
+      origin_ != other.origin_ || blockCount() != other.blockCount() ||
+      !(free_space_ == other.free_space_))
     return false;
   for (std::uint32_t s = 0; s < keys_.size(); ++s) {
     const std::uint32_t o = other.findSlot(keys_[s]);

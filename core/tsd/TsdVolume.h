@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "core/geometry/Pose.h"
+#include "core/tsd/FreeSpace.h"
 #include "core/tsd/VoxelIndex.h"
 
 namespace sw {
@@ -42,13 +43,22 @@ static_assert(sizeof(Voxel) == 4);
 using VoxelBlock = std::array<Voxel, kBlockVoxels>;
 using ColorBlock = std::array<std::array<std::uint8_t, 3>, kBlockVoxels>;
 
+// The default free-space band for a voxel size and truncation: a truncation plus seven voxels,
+// which covers the diagonal of a free-space cell (kFreeCellVoxels * sqrt(3) = 6.9 voxels), so
+// that the fused band and the cells seen through meet (FreeSpace.h). 0.2 m at 2 cm voxels.
+inline double defaultFreeSpaceBand(double voxel_size_m, double truncation_m) {
+  return truncation_m + 7 * voxel_size_m;
+}
+
 struct VolumeConfig {
   double voxel_size_m = 0.02;
   double truncation_m = 0.06;  // 3 voxels
   // Voxels are updated from `truncation_m` behind the surface to `free_space_m` in front of it,
   // and blocks are allocated along that band. Free space is carved towards +1 there, so material
-  // that disappears between two campaigns is seen. Never less than truncation_m.
-  double free_space_m = 0.06;
+  // that disappears between two campaigns is seen. Never less than truncation_m. The default
+  // (defaultFreeSpaceBand) meets the coarse free-space cells, so change detection knows every
+  // voxel between a wall and the open shaft.
+  double free_space_m = 0.2;
   int max_weight = 32;  // cap of the running average (1 .. 65535)
   bool color = false;   // keep a running average of the colour, 3 more bytes per voxel
 
@@ -125,6 +135,10 @@ class TsdVolume {
   std::optional<float> interpolate(const Eigen::Vector3f& p_volume,
                                    Eigen::Vector3f* gradient) const;
 
+  // Free space seen through beyond the fused band (FreeSpace.h), in this volume's lattice.
+  FreeSpaceMap& freeSpace() { return free_space_; }
+  const FreeSpaceMap& freeSpace() const { return free_space_; }
+
   // Drops the blocks without a single observed voxel (allocated along a band that no
   // measurement then confirmed) and compacts the rest in place, keeping their order. Slots
   // change. Returns the number of blocks removed.
@@ -135,7 +149,7 @@ class TsdVolume {
   // Number of observed voxels.
   std::size_t observedVoxelCount() const;
 
-  // Same configuration, origin, block set (in any order) and voxel values.
+  // Same configuration, origin, block set (in any order), voxel values and free space.
   bool identical(const TsdVolume& other) const;
 
  private:
@@ -175,6 +189,7 @@ class TsdVolume {
 
   std::vector<HugePtr<Chunk>> chunks_;
   std::vector<HugePtr<ColorChunk>> color_chunks_;
+  FreeSpaceMap free_space_;
   std::vector<TableEntry> table_;  // power-of-two size; slot kNoSlot marks an empty entry
   int table_shift_ = 64;
 };

@@ -39,11 +39,18 @@ constexpr bool kLittleHost = std::endian::native == std::endian::little;
 constexpr const char* kFormatName = "shaftwatch-volume";
 constexpr std::size_t kProgressBlocks = 1024;  // blocks between progress reports
 constexpr int kMinTsd = -32767;                // tsd = -1; -32768 is not a valid tsd_q
+// Version 2 adds the free-space bricks (FreeSpace.h) after the blocks; a volume without free
+// space is still written as version 1, byte for byte as before.
+constexpr std::size_t kFreeCellBytes = sizeof(FreeCell);
+constexpr std::size_t kFreeBrickBytes = kIndexBytes + kFreeCellBytes * kFreeBrickCells;
+static_assert(kFreeCellBytes == 2 && offsetof(FreeCell, through) == 0 &&
+              offsetof(FreeCell, seen) == 1);
 
 // The header keys of the format; every other top-level key is VolumeInfo::extra.
-constexpr std::array<std::string_view, 13> kFormatKeys = {
-    "format", "version",    "voxel_size_m", "truncation_m", "free_space_m", "max_weight", "color",
-    "origin", "block_side", "block_count",  "conventions",  "source",       "created_by"};
+constexpr std::array<std::string_view, 15> kFormatKeys = {
+    "format",      "version", "voxel_size_m", "truncation_m",     "free_space_m",
+    "max_weight",  "color",   "origin",       "block_side",       "block_count",
+    "conventions", "source",  "created_by",   "free_cell_voxels", "free_brick_count"};
 
 bool isFormatKey(std::string_view key) {
   return std::find(kFormatKeys.begin(), kFormatKeys.end(), key) != kFormatKeys.end();
@@ -68,7 +75,7 @@ std::string blockName(const BlockIndex& b) {
 // ---- writing ---------------------------------------------------------------------------------
 
 // Written for people and other programs; a reader does not interpret them.
-ordered_json conventions() {
+ordered_json conventions(bool free_space) {
   ordered_json c;
   c["tsd"] =
       "tsd = clamp(signed_distance / truncation_m, -1, 1), stored as int16 tsd_q = round(tsd * "
@@ -86,6 +93,12 @@ ordered_json conventions() {
       "when color is true, 512 x (r, g, b) uint8 follow the voxels of each block, in the "
       "same order";
   c["world"] = "metres; z up; the shaft collar at z = 0; depth below the collar = -z";
+  if (free_space)
+    c["free_space"] =
+        "free_brick_count records follow the blocks: int32 (bx, by, bz), then 512 cells of "
+        "(uint8 through, uint8 seen), x fastest; cell (cx, cy, cz) = 8 b + offset spans voxels "
+        "free_cell_voxels * c .. + free_cell_voxels - 1; seen = frames that measured all its "
+        "corners, through = frames in which all lay a truncation in front of the surface";
   return c;
 }
 
@@ -101,7 +114,8 @@ std::string headerText(const TsdVolume& volume, const VolumeInfo& info) {
   const Eigen::Vector3d& o = volume.origin();
   ordered_json h;
   h["format"] = kFormatName;
-  h["version"] = kVolumeFormatVersion;
+  const bool free_space = !volume.freeSpace().empty();
+  h["version"] = free_space ? 2u : 1u;
   h["voxel_size_m"] = c.voxel_size_m;
   h["truncation_m"] = c.truncation_m;
   h["free_space_m"] = c.free_space_m;
@@ -111,7 +125,11 @@ std::string headerText(const TsdVolume& volume, const VolumeInfo& info) {
   h["origin"] = {o.x(), o.y(), o.z()};
   h["block_side"] = kBlockSide;
   h["block_count"] = volume.blockCount();
-  h["conventions"] = conventions();
+  if (free_space) {
+    h["free_cell_voxels"] = kFreeCellVoxels;
+    h["free_brick_count"] = volume.freeSpace().brickCount();
+  }
+  h["conventions"] = conventions(free_space);
   h["source"] = info.source;
   h["created_by"] =
       info.created_by.empty() ? std::string("shaftwatch ") + SHAFTWATCH_VERSION : info.created_by;
@@ -171,6 +189,7 @@ struct Header {
   VolumeConfig config;
   Eigen::Vector3d origin = Eigen::Vector3d::Zero();
   std::uint64_t block_count = 0;
+  std::uint64_t free_brick_count = 0;  // version 2
   VolumeInfo info;
 };
 
@@ -268,6 +287,18 @@ Header parseHeader(std::string_view text, std::size_t text_offset, std::uint32_t
   const json& count = key("block_count");
   if (!count.is_number_unsigned()) r.fail("block_count", "must be a non-negative integer");
   out.block_count = count.get<std::uint64_t>();
+  if (file_version >= 2) {
+    const json& cell = key("free_cell_voxels");
+    if (!cell.is_number_integer() || cell != kFreeCellVoxels)
+      r.fail("free_cell_voxels", "must be " + std::to_string(kFreeCellVoxels) +
+                                     " (voxels along a free-space cell edge), not " + cell.dump());
+    const json& bricks = key("free_brick_count");
+    if (!bricks.is_number_unsigned()) r.fail("free_brick_count", "must be a non-negative integer");
+    out.free_brick_count = bricks.get<std::uint64_t>();
+  } else {
+    for (const char* k : {"free_cell_voxels", "free_brick_count"})
+      if (h.contains(k)) r.fail(k, "is a format version 2 key, but the file is version 1");
+  }
 
   out.info.source = r.optionalString(h, "source", "");
   out.info.created_by = r.optionalString(h, "created_by", "");
@@ -326,6 +357,31 @@ void readBlock(std::span<const std::byte> bytes, std::size_t at, int max_weight,
     std::memcpy(rgb->data(), voxels + kVoxelBytes, kColorBytes);
 }
 
+void readFreeBrick(std::span<const std::byte> bytes, std::size_t at, FreeSpaceMap& map,
+                   const std::string& name) {
+  const std::byte* rec = bytes.data() + at;
+  const BlockIndex b{loadLittle<std::int32_t>(rec), loadLittle<std::int32_t>(rec + 4),
+                     loadLittle<std::int32_t>(rec + 8)};
+  if (!inPackableRange(b))
+    throw InputError(name, InputLocation::atByte(at),
+                     "free-space brick index " + blockName(b) + " outside the volume's range");
+  if (map.findBrick(b) != nullptr)
+    throw InputError(name, InputLocation::atByte(at),
+                     "duplicate free-space brick index " + blockName(b));
+  FreeBrick& brick = map.brick(b);
+  const std::byte* cells = rec + kIndexBytes;
+  for (std::size_t i = 0; i < brick.size(); ++i) {
+    FreeCell c{static_cast<std::uint8_t>(cells[2 * i]),
+               static_cast<std::uint8_t>(cells[2 * i + 1])};
+    if (c.through > c.seen)
+      throw InputError(name, InputLocation::atByte(at + kIndexBytes + 2 * i),
+                       "free-space brick " + blockName(b) + ", cell " + std::to_string(i) +
+                           ": seen through in more frames (" + std::to_string(c.through) +
+                           ") than seen (" + std::to_string(c.seen) + ")");
+    brick[i] = c;
+  }
+}
+
 LoadedVolume parse(std::span<const std::byte> bytes, const std::string& name, Progress& progress) {
   const std::uint64_t size = bytes.size();
   auto fail = [&](std::uint64_t at, const std::string& problem) {
@@ -359,16 +415,22 @@ LoadedVolume parse(std::span<const std::byte> bytes, const std::string& name, Pr
   // The declared count must match the file size exactly, before anything is allocated.
   const std::uint64_t record = recordBytes(header.config.color);
   const std::uint64_t n = header.block_count;
+  const std::uint64_t m = header.free_brick_count;
   if (n > (std::numeric_limits<std::uint64_t>::max() - fixed_bytes) / record)
     throw InputError(name, InputLocation::atKey("block_count"),
                      std::to_string(n) + " blocks cannot fit in any file");
-  const std::uint64_t expected = fixed_bytes + n * record;
+  if (m > (std::numeric_limits<std::uint64_t>::max() - fixed_bytes - n * record) / kFreeBrickBytes)
+    throw InputError(name, InputLocation::atKey("free_brick_count"),
+                     std::to_string(m) + " free-space bricks cannot fit in any file");
+  const std::uint64_t expected = fixed_bytes + n * record + m * kFreeBrickBytes;
   if (expected > size)
     fail(size, "truncated: expected " + std::to_string(expected) + " bytes, file has " +
                    std::to_string(size));
   if (expected < size)
     fail(expected, "expected " + std::to_string(expected) + " bytes for " + std::to_string(n) +
-                       " blocks, file has " + std::to_string(size) + " (data after the trailer)");
+                       " blocks" +
+                       (m != 0 ? " and " + std::to_string(m) + " free-space bricks" : "") +
+                       ", file has " + std::to_string(size) + " (data after the trailer)");
   cur.seek(size - kTrailerBytes, "trailer");
   const auto trailer_count = cur.read<std::uint64_t>("trailer block count");
   if (trailer_count != n)
@@ -392,6 +454,9 @@ LoadedVolume parse(std::span<const std::byte> bytes, const std::string& name, Pr
     }
   }
   counter.add(n % kProgressBlocks);
+  const std::size_t bricks_at = blocks_at + n * record;
+  for (std::uint64_t i = 0; i < m; ++i)
+    readFreeBrick(bytes, bricks_at + i * kFreeBrickBytes, out.volume.freeSpace(), name);
   return out;
 }
 
@@ -411,7 +476,7 @@ void writeVolume(std::ostream& out, const TsdVolume& volume, const VolumeInfo& i
 
   Sink sink(out);
   sink.bytes(kMagic.data(), kMagic.size());
-  sink.little(kVolumeFormatVersion);
+  sink.little(volume.freeSpace().empty() ? std::uint32_t{1} : std::uint32_t{2});
   sink.little(static_cast<std::uint32_t>(header.size()));
   sink.bytes(header.data(), header.size());
   ProgressCounter counter(progress, "writing volume", order.size());
@@ -438,6 +503,13 @@ void writeVolume(std::ostream& out, const TsdVolume& volume, const VolumeInfo& i
     }
   }
   counter.add(order.size() % kProgressBlocks);
+  const FreeSpaceMap& free_space = volume.freeSpace();
+  for (const BlockIndex& b : free_space.sortedBrickIndices()) {
+    sink.little(b.x);
+    sink.little(b.y);
+    sink.little(b.z);
+    sink.bytes(free_space.findBrick(b)->data(), kFreeCellBytes * kFreeBrickCells);
+  }
   sink.little(static_cast<std::uint64_t>(order.size()));
   sink.finish();
 }

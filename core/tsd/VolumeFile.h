@@ -5,7 +5,8 @@
 //
 // Layout: 8 magic bytes "SWTSDVOL", u32 format version, u32 header length, a JSON header, one
 // record per block (int32 bx, by, bz; 512 voxels of int16 tsd_q + uint16 weight; 512 x 3 uint8
-// colour when the volume keeps colour), and a trailer (u64 block count, u32 CRC-32C of every byte
+// colour when the volume keeps colour), in version 2 the free-space bricks (FreeSpace.h), and a
+// trailer (u64 block count, u32 CRC-32C of every byte
 // before the CRC). Writers store blocks in ascending (bz, by, bx) order, so one volume content
 // always gives the same bytes; readers accept any order.
 
@@ -22,7 +23,7 @@
 
 namespace sw {
 
-inline constexpr std::uint32_t kVolumeFormatVersion = 1;  // the newest version this build reads
+inline constexpr std::uint32_t kVolumeFormatVersion = 2;  // the newest version this build reads
 inline constexpr const char* kVolumeFileExtension = ".swvol";
 
 // Descriptive metadata stored with a volume; not needed to use it.

@@ -42,7 +42,7 @@ TEST(Cli, UnknownOptionIsAUsageError) {
 }
 
 TEST(Cli, LaterEnginesSaySoPlainly) {
-  for (const char* c : {"diff", "inspect", "report"}) {
+  for (const char* c : {"report"}) {
     const auto r = runCommand(exe() + " " + c + " a b");
     EXPECT_EQ(r.status, 1) << c;
     EXPECT_NE(r.err.find("not available yet; it arrives with"), std::string::npos) << r.err;

@@ -1,0 +1,480 @@
+#include "core/change/ChangeClusters.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numbers>
+#include <numeric>
+#include <optional>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "core/align/CloudKdTree.h"
+
+namespace sw {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+struct VoxelHash {
+  std::size_t operator()(const VoxelIndex& v) const {
+    std::uint64_t h = static_cast<std::uint32_t>(v.x);
+    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(v.y);
+    h = h * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint32_t>(v.z);
+    return static_cast<std::size_t>(h * 0x9E3779B97F4A7C15ull >> 16);
+  }
+};
+
+class DisjointSets {
+ public:
+  explicit DisjointSets(std::size_t n) : parent_(n), size_(n, 1) {
+    std::iota(parent_.begin(), parent_.end(), std::size_t{0});
+  }
+  std::size_t find(std::size_t i) {
+    while (parent_[i] != i) {
+      parent_[i] = parent_[parent_[i]];
+      i = parent_[i];
+    }
+    return i;
+  }
+  void join(std::size_t a, std::size_t b) {
+    a = find(a);
+    b = find(b);
+    if (a == b) return;
+    if (size_[a] < size_[b]) std::swap(a, b);
+    parent_[b] = a;
+    size_[a] += size_[b];
+  }
+
+ private:
+  std::vector<std::size_t> parent_, size_;
+};
+
+int floorDiv(int a, int b) {
+  return a >= 0 ? a / b : -((-a + b - 1) / b);
+}
+
+// What a volume knows at a world point: the trilinear tsd where it is fused, +1 where it saw
+// through the free-space cell, NaN otherwise.
+float knownAt(const TsdVolume& volume, const Eigen::Vector3d& p_world) {
+  const Eigen::Vector3f p = volume.toVolume(p_world);
+  if (const std::optional<float> t = volume.interpolate(p)) return *t;
+  const VoxelIndex v = volume.nearestVoxel(p);
+  const Voxel voxel = volume.voxel(v);
+  if (voxel.observed()) return voxel.tsd();
+  return volume.freeSpace().seenFree(v) ? 1.0f : kNaN;
+}
+
+struct SurfaceSample {
+  Eigen::Vector3d p_world;
+  Eigen::Vector3d normal;  // into free space of its own volume; zero when unknown
+};
+
+// Zero crossings of `volume` on the voxel edges touching the cluster, each edge once.
+std::vector<SurfaceSample> clusterSurface(const TsdVolume& volume, const Eigen::Vector3i& offset,
+                                          const std::vector<VoxelIndex>& cluster,
+                                          const std::unordered_set<VoxelIndex, VoxelHash>& in,
+                                          const Eigen::Vector3d& reference_origin, double voxel,
+                                          int min_weight) {
+  auto value = [&](const VoxelIndex& v_ref) {
+    const Voxel v =
+        volume.voxel({v_ref.x - offset.x(), v_ref.y - offset.y(), v_ref.z - offset.z()});
+    return v.weight >= min_weight ? v.tsd() : kNaN;
+  };
+  std::vector<SurfaceSample> out;
+  for (const VoxelIndex& v : cluster) {
+    const float a = value(v);
+    if (std::isnan(a)) continue;
+    for (int axis = 0; axis < 3; ++axis)
+      for (int dir : {1, -1}) {
+        VoxelIndex u = v;
+        (axis == 0 ? u.x : axis == 1 ? u.y : u.z) += dir;
+        if (dir < 0 && in.count(u) != 0) continue;  // counted from u
+        const float b = value(u);
+        if (std::isnan(b) || (a > 0) == (b > 0)) continue;
+        const double t = a / (a - b);
+        Eigen::Vector3d p_vox(v.x, v.y, v.z);
+        p_vox[axis] += dir * t;
+        SurfaceSample s;
+        s.p_world = reference_origin + voxel * p_vox;
+        Eigen::Vector3f g;
+        if (volume.interpolate(volume.toVolume(s.p_world), &g) && g.norm() > 0)
+          s.normal = g.normalized().cast<double>();
+        else
+          s.normal.setZero();
+        out.push_back(s);
+      }
+  }
+  return out;
+}
+
+// Every zero crossing of `volume` on the voxel edges inside the box [lo, hi] (reference lattice,
+// inclusive), world frame.
+std::vector<Eigen::Vector3f> surfaceInBox(const TsdVolume& volume, const Eigen::Vector3i& offset,
+                                          const Eigen::Vector3i& lo, const Eigen::Vector3i& hi,
+                                          const Eigen::Vector3d& reference_origin, double voxel,
+                                          int min_weight) {
+  auto value = [&](int x, int y, int z) {
+    const Voxel v = volume.voxel({x - offset.x(), y - offset.y(), z - offset.z()});
+    return v.weight >= min_weight ? v.tsd() : kNaN;
+  };
+  std::vector<Eigen::Vector3f> out;
+  for (int z = lo.z(); z <= hi.z(); ++z)
+    for (int y = lo.y(); y <= hi.y(); ++y)
+      for (int x = lo.x(); x <= hi.x(); ++x) {
+        const float a = value(x, y, z);
+        if (std::isnan(a)) continue;
+        for (int axis = 0; axis < 3; ++axis) {
+          const float b = value(x + (axis == 0), y + (axis == 1), z + (axis == 2));
+          if (std::isnan(b) || (a > 0) == (b > 0)) continue;
+          Eigen::Vector3d p(x, y, z);
+          p[axis] += static_cast<double>(a / (a - b));
+          out.push_back((reference_origin + voxel * p).cast<float>());
+        }
+      }
+  return out;
+}
+
+Box3 pcaBox(const std::vector<Eigen::Vector3d>& points) {
+  Box3 box;
+  if (points.empty()) return box;
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points)
+    mean += p;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& p : points)
+    cov += (p - mean) * (p - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  // Largest spread first; right-handed.
+  Eigen::Matrix3d axes;
+  axes.row(0) = eig.eigenvectors().col(2).transpose();
+  axes.row(1) = eig.eigenvectors().col(1).transpose();
+  axes.row(2) = axes.row(0).cross(axes.row(1)).normalized();
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+  for (const Eigen::Vector3d& p : points) {
+    const Eigen::Vector3d q = axes * (p - mean);
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  box.axes = axes;
+  box.extent = hi - lo;
+  box.center = mean + axes.transpose() * (0.5 * (lo + hi));
+  return box;
+}
+
+// Area of the points seen along the box's third axis, on a grid of `cell` metres.
+double footprintArea(const std::vector<Eigen::Vector3d>& points, const Box3& box, double cell) {
+  std::unordered_set<std::uint64_t> cells;
+  for (const Eigen::Vector3d& p : points) {
+    const Eigen::Vector3d q = box.axes * (p - box.center);
+    const auto i = static_cast<std::int64_t>(std::floor(q.x() / cell));
+    const auto j = static_cast<std::int64_t>(std::floor(q.y() / cell));
+    cells.insert(static_cast<std::uint64_t>(i + (1 << 30)) << 32 |
+                 static_cast<std::uint32_t>(j + (1 << 30)));
+  }
+  return static_cast<double>(cells.size()) * cell * cell;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  const std::size_t k =
+      std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+// Standard normal cumulative distribution.
+double normalCdf(double x) {
+  return 0.5 * std::erfc(-x / std::numbers::sqrt2);
+}
+
+}  // namespace
+
+void ShaftCentreLine::add(double z_world, const Eigen::Vector2d& centre_xy, double weight) {
+  z_.push_back(z_world);
+  c_.push_back(centre_xy);
+  w_.push_back(weight);
+}
+
+void ShaftCentreLine::finish(double window_m) {
+  std::vector<std::size_t> order(z_.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return z_[a] < z_[b]; });
+  std::vector<double> z(order.size()), w(order.size());
+  std::vector<Eigen::Vector2d> c(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    z[i] = z_[order[i]];
+    w[i] = w_[order[i]];
+    c[i] = c_[order[i]];
+  }
+  // Running window with prefix sums.
+  std::vector<double> sw(z.size() + 1, 0);
+  std::vector<Eigen::Vector2d> sc(z.size() + 1, Eigen::Vector2d::Zero());
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    sw[i + 1] = sw[i] + w[i];
+    sc[i + 1] = sc[i] + w[i] * c[i];
+  }
+  std::vector<Eigen::Vector2d> smooth(z.size());
+  std::size_t lo = 0, hi = 0;
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    while (z[lo] < z[i] - window_m)
+      ++lo;
+    while (hi < z.size() && z[hi] <= z[i] + window_m)
+      ++hi;
+    smooth[i] = (sc[hi] - sc[lo]) / (sw[hi] - sw[lo]);
+  }
+  z_ = std::move(z);
+  w_ = std::move(w);
+  c_ = std::move(smooth);
+}
+
+Eigen::Vector2d ShaftCentreLine::centreAt(double z_world) const {
+  if (z_.empty()) return Eigen::Vector2d::Zero();
+  const auto it = std::lower_bound(z_.begin(), z_.end(), z_world);
+  if (it == z_.begin()) return c_.front();
+  if (it == z_.end()) return c_.back();
+  const std::size_t i = static_cast<std::size_t>(it - z_.begin());
+  const double t = (z_world - z_[i - 1]) / (z_[i] - z_[i - 1]);
+  return (1 - t) * c_[i - 1] + t * c_[i];
+}
+
+double ShaftCentreLine::bearingDeg(const Eigen::Vector3d& p_world) const {
+  const Eigen::Vector2d d = p_world.head<2>() - centreAt(p_world.z());
+  double b = std::atan2(d.x(), d.y()) * 180 / std::numbers::pi;
+  if (b < 0) b += 360;
+  return b >= 360 ? 0 : b;
+}
+
+std::vector<std::vector<std::size_t>> clusterVoxels(const std::vector<ChangedVoxel>& voxels,
+                                                    double gap_voxels) {
+  std::unordered_map<VoxelIndex, std::size_t, VoxelHash> index;
+  index.reserve(voxels.size());
+  for (std::size_t i = 0; i < voxels.size(); ++i)
+    index.emplace(voxels[i].v, i);
+  DisjointSets sets(voxels.size());
+  for (std::size_t i = 0; i < voxels.size(); ++i) {
+    const VoxelIndex& v = voxels[i].v;
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const auto it = index.find({v.x + dx, v.y + dy, v.z + dz});
+          if (it != index.end() && voxels[it->second].kind == voxels[i].kind)
+            sets.join(i, it->second);
+        }
+  }
+  // Join groups closer than the gap: voxels are bucketed in cells of the gap's size, and pairs of
+  // voxels in neighbouring cells compared while their groups differ.
+  const int cell = std::max(1, static_cast<int>(std::ceil(gap_voxels)));
+  if (gap_voxels > 1.5) {
+    std::unordered_map<VoxelIndex, std::vector<std::size_t>, VoxelHash> cells;
+    auto cellOf = [&](const VoxelIndex& v) {
+      return VoxelIndex{floorDiv(v.x, cell), floorDiv(v.y, cell), floorDiv(v.z, cell)};
+    };
+    for (std::size_t i = 0; i < voxels.size(); ++i)
+      cells[cellOf(voxels[i].v)].push_back(i);
+    const double gap2 = gap_voxels * gap_voxels;
+    for (std::size_t i = 0; i < voxels.size(); ++i) {
+      const VoxelIndex& v = voxels[i].v;
+      const VoxelIndex c = cellOf(v);
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const auto it = cells.find({c.x + dx, c.y + dy, c.z + dz});
+            if (it == cells.end()) continue;
+            for (std::size_t j : it->second) {
+              if (j <= i || voxels[j].kind != voxels[i].kind) continue;
+              if (sets.find(i) == sets.find(j)) continue;
+              const VoxelIndex& u = voxels[j].v;
+              const double d2 =
+                  std::pow(u.x - v.x, 2) + std::pow(u.y - v.y, 2) + std::pow(u.z - v.z, 2);
+              if (d2 <= gap2) sets.join(i, j);
+            }
+          }
+    }
+  }
+  std::unordered_map<std::size_t, std::size_t> group_of_root;
+  std::vector<std::vector<std::size_t>> groups;
+  for (std::size_t i = 0; i < voxels.size(); ++i) {
+    const auto [it, fresh] = group_of_root.try_emplace(sets.find(i), groups.size());
+    if (fresh) groups.emplace_back();
+    groups[it->second].push_back(i);
+  }
+  return groups;
+}
+
+std::vector<DetectedChange> measureChanges(const std::vector<ChangedVoxel>& voxels,
+                                           const ClusterContext& ctx) {
+  const double voxel = ctx.reference.config().voxel_size_m;
+  const std::vector<std::vector<std::size_t>> groups =
+      clusterVoxels(voxels, ctx.config.merge_gap_m / voxel);
+  std::vector<DetectedChange> out;
+  for (const std::vector<std::size_t>& group : groups) {
+    const ChangeKind kind = voxels[group.front()].kind;
+    std::vector<VoxelIndex> cluster;
+    cluster.reserve(group.size());
+    for (std::size_t i : group)
+      cluster.push_back(voxels[i].v);
+    const std::unordered_set<VoxelIndex, VoxelHash> in(cluster.begin(), cluster.end());
+    const std::vector<SurfaceSample> cur = clusterSurface(
+        ctx.current, ctx.offset, cluster, in, ctx.reference.origin(), voxel, ctx.config.min_weight);
+    const std::vector<SurfaceSample> ref =
+        clusterSurface(ctx.reference, Eigen::Vector3i::Zero(), cluster, in, ctx.reference.origin(),
+                       voxel, ctx.config.min_weight);
+    if (cur.size() + ref.size() < 8) continue;
+
+    // Displacement: how far the wall moved, from the surface that bounds the change on the
+    // free-space side (a gain: the current wall; a loss: the reference wall) to the nearest
+    // surface of the other campaign, taken only at points on the kind's side of that surface
+    // (the reference tsd at a current wall point is positive for a gain).
+    const bool from_current = kind == ChangeKind::Gain;
+    const std::vector<SurfaceSample>& own = from_current ? cur : ref;
+    const TsdVolume& other = from_current ? ctx.reference : ctx.current;
+    const Eigen::Vector3i other_offset = from_current ? Eigen::Vector3i::Zero() : ctx.offset;
+    Eigen::Vector3i lo(cluster.front().x, cluster.front().y, cluster.front().z), hi = lo;
+    for (const VoxelIndex& v : cluster) {
+      lo = lo.cwiseMin(Eigen::Vector3i(v.x, v.y, v.z));
+      hi = hi.cwiseMax(Eigen::Vector3i(v.x, v.y, v.z));
+    }
+    const int margin = static_cast<int>(std::ceil(ctx.config.max_displacement_m / voxel));
+    const Eigen::Vector3i pad = Eigen::Vector3i::Constant(margin);
+    std::vector<Eigen::Vector3f> other_points =
+        surfaceInBox(other, other_offset, lo - pad, hi + pad, ctx.reference.origin(), voxel,
+                     ctx.config.min_weight);
+    std::vector<double> displacement;
+    std::size_t without_other = 0;
+    if (!other_points.empty()) {
+      const CloudKdTree tree(std::move(other_points));
+      const float max_m = static_cast<float>(ctx.config.max_displacement_m);
+      for (const SurfaceSample& s : own) {
+        const float t = knownAt(other, s.p_world);
+        // Where the other campaign knows nothing, or the point lies on the wrong side of its
+        // wall, the point says nothing about this change's displacement.
+        if (!(t > 0)) continue;
+        CloudNeighbour n;
+        if (tree.nearest(s.p_world.cast<float>(), max_m, &n))
+          displacement.push_back(std::sqrt(static_cast<double>(n.distance_sq)));
+        else
+          ++without_other;
+      }
+    } else {
+      without_other = own.size();
+    }
+    // An installation that is gone (or one that is new) has no wall of the other campaign
+    // within reach of much of it: its displacement is its thickness, the smallest side of its
+    // box.
+    if (4 * without_other > own.size() && own.size() >= 8) {
+      std::vector<Eigen::Vector3d> own_points;
+      for (const SurfaceSample& s : own)
+        own_points.push_back(s.p_world);
+      displacement.assign(1, pcaBox(own_points).extent.minCoeff());
+    }
+    if (displacement.empty()) continue;
+
+    std::vector<Eigen::Vector3d> points;
+    points.reserve(cur.size() + ref.size());
+    for (const SurfaceSample& s : cur)
+      points.push_back(s.p_world);
+    for (const SurfaceSample& s : ref)
+      points.push_back(s.p_world);
+    DetectedChange c;
+    c.kind = kind;
+    c.box = pcaBox(points);
+    c.area_m2 = footprintArea(points, c.box, voxel);
+    if (c.area_m2 < ctx.config.min_area_m2) continue;
+    c.max_displacement_m = percentile(displacement, 0.95);
+    c.mean_displacement_m = std::accumulate(displacement.begin(), displacement.end(), 0.0) /
+                            static_cast<double>(displacement.size());
+    c.volume_m3 = c.area_m2 * c.mean_displacement_m;
+    c.depth_m = -c.box.center.z();
+    c.bearing_deg = ctx.axis.bearingDeg(c.box.center);
+    const double sigma = std::max(ctx.limit.threshold_m / 1.96, 1e-4);
+    c.score = normalCdf((c.mean_displacement_m - ctx.limit.threshold_m) / sigma);
+    c.voxels = cluster.size();
+    int z_lo = cluster.front().z, z_hi = z_lo;
+    for (const VoxelIndex& v : cluster) {
+      z_lo = std::min(z_lo, v.z);
+      z_hi = std::max(z_hi, v.z);
+    }
+    c.z_min = ctx.reference.origin().z() + voxel * z_lo;
+    c.z_max = ctx.reference.origin().z() + voxel * z_hi;
+    out.push_back(c);
+  }
+  std::sort(out.begin(), out.end(),
+            [](const DetectedChange& a, const DetectedChange& b) { return a.depth_m < b.depth_m; });
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i].id = static_cast<int>(i + 1);
+  return out;
+}
+
+std::vector<UncoveredArea> measureUncovered(const std::vector<ChangedVoxel>& voxels,
+                                            const ClusterContext& ctx) {
+  const double voxel = ctx.reference.config().voxel_size_m;
+  // Whole stretches of shaft may be seen by one campaign only: the voxels are pooled into cells
+  // of kCell voxels first, which keeps the clustering cheap and is fine enough for a report.
+  constexpr int kCell = 5;
+  struct CellKey {
+    VoxelIndex c;
+    ChangeKind kind;
+    bool operator==(const CellKey& o) const { return c == o.c && kind == o.kind; }
+  };
+  struct CellKeyHash {
+    std::size_t operator()(const CellKey& k) const {
+      return VoxelHash{}(k.c) ^ (k.kind == ChangeKind::Gain ? 0x9E3779B9u : 0u);
+    }
+  };
+  std::unordered_map<CellKey, std::size_t, CellKeyHash> index;
+  std::vector<ChangedVoxel> cells;
+  std::vector<std::size_t> count;
+  for (const ChangedVoxel& v : voxels) {
+    const CellKey key{{floorDiv(v.v.x, kCell), floorDiv(v.v.y, kCell), floorDiv(v.v.z, kCell)},
+                      v.kind};
+    const auto [it, fresh] = index.try_emplace(key, cells.size());
+    if (fresh) {
+      cells.push_back({key.c, v.kind});
+      count.push_back(0);
+    }
+    ++count[it->second];
+  }
+  const double cell_m = kCell * voxel;
+  const double gap = std::max(ctx.config.merge_gap_m, 0.25);
+  const std::vector<std::vector<std::size_t>> groups = clusterVoxels(cells, gap / cell_m);
+  // A wall band of |tsd| < 0.5 is one truncation thick: its volume over that is its area.
+  const double area_per_voxel = voxel * voxel * voxel / ctx.reference.config().truncation_m;
+  std::vector<UncoveredArea> out;
+  for (const std::vector<std::size_t>& group : groups) {
+    UncoveredArea u;
+    std::size_t n = 0;
+    for (std::size_t i : group)
+      n += count[i];
+    u.area_m2 = static_cast<double>(n) * area_per_voxel;
+    if (u.area_m2 < ctx.config.min_uncovered_area_m2) continue;
+    u.seen_by = cells[group.front()].kind == ChangeKind::Gain ? "current" : "reference";
+    std::vector<Eigen::Vector3d> points;
+    points.reserve(group.size());
+    for (std::size_t i : group) {
+      const VoxelIndex& c = cells[i].v;
+      points.push_back(ctx.reference.origin() +
+                       cell_m * (Eigen::Vector3d(c.x, c.y, c.z) + Eigen::Vector3d::Constant(0.5)));
+    }
+    u.box = pcaBox(points);
+    u.box.extent += Eigen::Vector3d::Constant(cell_m);
+    u.depth_m = -u.box.center.z();
+    u.bearing_deg = ctx.axis.bearingDeg(u.box.center);
+    u.z_min = INFINITY;
+    u.z_max = -INFINITY;
+    for (const Eigen::Vector3d& p : points) {
+      u.z_min = std::min(u.z_min, p.z() - 0.5 * cell_m);
+      u.z_max = std::max(u.z_max, p.z() + 0.5 * cell_m);
+    }
+    out.push_back(u);
+  }
+  std::sort(out.begin(), out.end(),
+            [](const UncoveredArea& a, const UncoveredArea& b) { return a.depth_m < b.depth_m; });
+  return out;
+}
+
+}  // namespace sw

@@ -1,0 +1,59 @@
+#pragma once
+// Change detection between two TSD volumes (paper section VI, METHOD.md "Change detection").
+//
+// The volumes are compared z-slice by z-slice as images: a voxel takes part where both campaigns
+// know it, either as a fused voxel or, beyond the fused band, as free space the sensor saw
+// through (TsdVolume::freeSpace()). The difference of the tsd (current - reference, in metres)
+// is thresholded at the detection limit, cleaned by a morphological opening and closing, and the
+// changed voxels are connected in 3D across slices. Clusters closer than `merge_gap_m` merge.
+// The changed surface points of both volumes give each change its PCA box; the displacement is
+// the reference's signed distance at the current surface points, followed along the normal
+// beyond the truncation band.
+
+#include <optional>
+
+#include "core/change/Changes.h"
+#include "core/tsd/TsdVolume.h"
+#include "core/util/Progress.h"
+
+namespace sw {
+
+struct ChangeConfig {
+  // A fixed threshold on |tsd difference| (metres); unset: the level of detection.
+  std::optional<double> threshold_m;
+  // Registration error for the level of detection (metres); unset: none known (0), which
+  // `inspect` replaces with the alignment's measured frame-to-frame jitter.
+  std::optional<double> registration_m;
+  // Never threshold below this (metres): the tsd is quantised and interpolated, and a limit
+  // below a quarter voxel is not physical.
+  double min_threshold_m = 0.005;
+  double min_area_m2 = 0.02;  // smaller clusters are splinters and dropped
+  // Areas seen by one campaign only are reported from this size on (they are not changes).
+  double min_uncovered_area_m2 = 0.25;
+  double merge_gap_m = 0.2;  // changes closer than this merge into one
+  // The difference is averaged over the wall within a square window of this side before the
+  // threshold (the M3C2 idea: the statistical noise shrinks with the samples averaged).
+  double smoothing_m = 0.1;
+  int opening_px = 1;               // radius of the morphological opening per slice (0: none)
+  int closing_px = 1;               // radius of the closing after it (0: none)
+  double max_displacement_m = 0.5;  // how far the displacement is followed along the normal
+  // A voxel is compared only where the campaign that saw it less often saw it at least this
+  // fraction as often as the other (else it counts as seen by one campaign only).
+  double min_weight_ratio = 0.6;
+  // ... and only where both together saw it at least this fraction as often as the shaft's walls
+  // typically are (in 1/n_ref + 1/n_cur).
+  double min_typical_weight = 0.5;
+  int min_weight = 4;  // voxels seen fewer times do not count as observed
+
+  // Throws std::invalid_argument naming the bad parameter.
+  void validate() const;
+};
+
+// Compares `current` with `reference` (same voxel size; both in the reference campaign's world).
+// Throws std::invalid_argument when the voxel sizes differ or a volume is empty, Cancelled when
+// cancelled.
+ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current,
+                        const ChangeConfig& config = {},
+                        Progress& progress = NullProgress::instance());
+
+}  // namespace sw

@@ -1,0 +1,77 @@
+#pragma once
+// Internal to DevelopedView.cpp and CrossSection.cpp (not a public API): the annotation style of
+// the slice pictures (core/tsd/SliceRender.cpp) — fonts, margins, scale bar, north arrow — so
+// that every picture of a report reads the same, and the colours of the two change kinds.
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <string>
+#include <vector>
+
+#include "core/change/Changes.h"
+
+namespace sw::draw {
+
+const cv::Scalar kPaper(255, 255, 255);  // BGR
+const cv::Scalar kInk(40, 40, 40);
+const cv::Scalar kInkLight(110, 110, 110);
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;  // as in the slice pictures
+
+// Outline colours of the change kinds (RGB), shared by the developed view and the
+// cross-sections. Neither occurs in the red-white-blue displacement scale.
+inline constexpr std::array<std::uint8_t, 3> kGainOutlineRgb = {170, 0, 170};
+inline constexpr std::array<std::uint8_t, 3> kLossOutlineRgb = {0, 135, 60};
+
+inline cv::Scalar bgr(const std::array<std::uint8_t, 3>& c) {
+  return {static_cast<double>(c[2]), static_cast<double>(c[1]), static_cast<double>(c[0])};
+}
+inline cv::Scalar kindColour(ChangeKind kind) {
+  return bgr(kind == ChangeKind::Gain ? kGainOutlineRgb : kLossOutlineRgb);
+}
+
+// Sizes of the annotation in proportion to one unit, so that large images keep legible text.
+struct Style {
+  double u = 1;
+  int px(double v) const;
+  double font(double v) const { return v * u; }
+  int thin() const { return px(1); }
+};
+
+cv::Size textSize(const std::string& s, double scale, int thickness);
+// Text with its top-left corner at `top_left` (cv::putText takes the baseline's left end).
+void text(cv::Mat& img, const std::string& s, cv::Point top_left, double scale, int thickness,
+          const cv::Scalar& colour);
+// The same on a white halo, for labels drawn over data.
+void haloText(cv::Mat& img, const std::string& s, cv::Point top_left, double scale, int thickness,
+              const cv::Scalar& colour);
+
+// printf into a std::string.
+std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+std::string metres(double length_m);  // "1.5 m"
+
+// A map-style bar of `length_px`, half black half white, its length written above it.
+void drawScaleBar(cv::Mat& img, int length_px, const std::string& label, cv::Point top_left,
+                  const Style& st, double label_scale);
+// Height of drawScaleBar's drawing.
+int scaleBarHeight(const Style& st, double label_scale);
+// "N" over an upward arrow of `height` pixels.
+void drawNorthArrow(cv::Mat& img, cv::Point top_centre, int height, const Style& st);
+int northArrowWidth(const Style& st);
+
+// A swatch with a label to its right; returns the width used.
+int drawSwatch(cv::Mat& img, cv::Point top_left, const cv::Scalar& fill, const std::string& label,
+               const Style& st, double label_scale);
+// A short line sample (for an outline colour) with a label; returns the width used.
+int drawLineSample(cv::Mat& img, cv::Point top_left, const cv::Scalar& colour, int thickness,
+                   const std::string& label, const Style& st, double label_scale);
+int swatchWidth(const std::string& label, const Style& st, double label_scale);
+
+// PNG bytes (throws std::runtime_error when OpenCV cannot encode), and their atomic write.
+std::vector<std::uint8_t> encodePng(const cv::Mat& image, const char* what);
+void writeBytesAtomically(const std::filesystem::path& path,
+                          const std::vector<std::uint8_t>& bytes);
+
+}  // namespace sw::draw

@@ -1,0 +1,83 @@
+#pragma once
+// The result of comparing two volumes (DESIGN.md, "changes.json"): measured changes of the shaft
+// wall, the areas only one campaign saw, and the detection limit that was used. Plain structs:
+// they cross from core to the UI and the report.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace sw {
+
+// DESIGN.md, "Conventions": a gain is material added to the shaft's free space, a loss is
+// material removed.
+enum class ChangeKind { Gain, Loss };
+const char* toString(ChangeKind kind);
+
+// An oriented box in the reference campaign's world: `axes` holds the unit axes as rows, `extent`
+// the full side lengths along them (metres).
+struct Box3 {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d extent = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+};
+
+struct DetectedChange {
+  int id = 0;  // 1, 2, ... by depth
+  ChangeKind kind = ChangeKind::Gain;
+  Box3 box;  // PCA box of the changed surface points of both volumes
+  // Displacement of the wall, metres, as magnitudes in the direction of `kind` (changes.json
+  // writes them like truth.json does). Per point it is the reference's signed distance at the
+  // current surface (positive in front of the reference wall: gain).
+  double max_displacement_m = 0;   // 95th percentile of the points' |displacement|
+  double mean_displacement_m = 0;  // mean |displacement|
+  double area_m2 = 0;              // footprint on the wall
+  double volume_m3 = 0;            // material gained or lost
+  double depth_m = 0;              // depth of the box centre below the collar (-z)
+  double bearing_deg = 0;          // of the centre about the shaft axis, clockwise from north
+  double score = 0;                // 0 .. 1, how far the change stands above the detection limit
+  std::size_t voxels = 0;          // changed voxels
+  double z_min = 0, z_max = 0;     // world z range of the changed voxels
+};
+
+// An area where one campaign saw the wall and the other saw nothing: never a change.
+struct UncoveredArea {
+  std::string seen_by;  // "reference" or "current"
+  Box3 box;
+  double area_m2 = 0;
+  double depth_m = 0;
+  double bearing_deg = 0;
+  double z_min = 0, z_max = 0;
+};
+
+// How the detection limit was found (METHOD.md, the M3C2-style level of detection):
+// LoD95 = 1.96 * (surface_noise + registration), with the surface noise of both volumes measured
+// together where their walls agree.
+struct DetectionLimit {
+  double surface_noise_m = 0;  // robust sigma of the smoothed difference on unchanged wall
+  double bias_m = 0;           // its median: a systematic offset between the volumes
+  double misfit_m = 0;        // systematic misfit of the unchanged wall beyond the noise (measured)
+  double registration_m = 0;  // registration error used
+  std::string registration_source;  // "given" (e.g. by the alignment) or "measured" (misfit_m)
+  double lod95_m = 0;               // the level of detection
+  double threshold_m = 0;           // the threshold actually used
+  bool fixed = false;               // the threshold was given, not computed
+  std::size_t samples = 0;          // wall voxels the surface noise was measured on
+};
+
+struct CoverageSummary {
+  double compared_m2 = 0;        // reference wall compared with the current
+  double reference_only_m2 = 0;  // reference wall the current did not see
+  double current_only_m2 = 0;    // current wall the reference did not see
+};
+
+struct ChangeSet {
+  DetectionLimit limit;
+  CoverageSummary coverage;
+  std::vector<DetectedChange> changes;
+  std::vector<UncoveredArea> uncovered;
+  double z_min = 0, z_max = 0;  // world z range compared
+  double seconds = 0;
+};
+
+}  // namespace sw

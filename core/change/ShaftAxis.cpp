@@ -1,0 +1,304 @@
+#include "core/change/ShaftAxis.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "core/util/Statistics.h"
+
+namespace sw {
+namespace {
+
+// More points per bin do not make the fit better, only slower: a 0.5 m bin of a 2.5 m shaft at
+// 2 cm holds about 20000 crossings.
+constexpr std::size_t kMaxPointsPerBin = 4000;
+// A fitted circle whose robust residual spread is below this fraction of its radius is taken as
+// the wall's shape. Measured on the simulator: about 1 % on a round wall with 4 cm undulation and
+// 2 cm roughness, 15 % on the 5 x 3 m rectangle.
+constexpr double kCircleSpread = 0.04;
+// Running median over this many bins: one bin pulled by an installation cannot bend the axis.
+constexpr int kMedianWindow = 5;
+
+struct Circle {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double radius = 0;
+};
+
+// Kasa's algebraic fit, x^2 + y^2 + D x + E y + F = 0 by linear least squares, on the points
+// marked in `use`.
+std::optional<Circle> fitCircleAlgebraic(const std::vector<Eigen::Vector2d>& pts,
+                                         const std::vector<char>& use) {
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();  // the normal equations normal * x = rhs
+  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    if (use[i] == 0) continue;
+    const Eigen::Vector3d row(pts[i].x(), pts[i].y(), 1.0);
+    normal += row * row.transpose();
+    rhs -= row * pts[i].squaredNorm();
+    ++n;
+  }
+  if (n < 3) return std::nullopt;
+  const Eigen::Vector3d x = normal.ldlt().solve(rhs);
+  if (!x.allFinite()) return std::nullopt;
+  Circle c;
+  c.centre = -0.5 * x.head<2>();
+  const double r2 = c.centre.squaredNorm() - x.z();
+  if (!(r2 > 0)) return std::nullopt;
+  c.radius = std::sqrt(r2);
+  return c;
+}
+
+// Refits on the points within three robust sigmas of the circle, so that buntons, pipes and
+// cables inside the shaft do not pull the centre. `spread` receives the final robust sigma of
+// the radial residual over the inliers (metres).
+std::optional<Circle> fitCircleRobust(const std::vector<Eigen::Vector2d>& pts, double* spread) {
+  std::vector<char> use(pts.size(), 1);
+  std::optional<Circle> c = fitCircleAlgebraic(pts, use);
+  std::vector<double> residual(pts.size());
+  for (int iteration = 0; iteration < 5 && c; ++iteration) {
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      residual[i] = std::abs((pts[i] - c->centre).norm() - c->radius);
+    const double sigma = 1.4826 * median(residual);
+    *spread = sigma;
+    const double limit = std::max(3.0 * sigma, 0.01);
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      use[i] = residual[i] <= limit ? 1 : 0;
+    c = fitCircleAlgebraic(pts, use);
+  }
+  return c;
+}
+
+double percentile(std::vector<double> v, double q) {
+  const auto k = static_cast<std::ptrdiff_t>(std::llround(q * static_cast<double>(v.size() - 1)));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[static_cast<std::size_t>(k)];
+}
+
+// Trimmed off each end of the extent: outliers beyond the wall (noise, cables through a gap).
+constexpr double kExtentTrim = 0.005;
+
+// The middle of the trimmed extent: for a shape symmetric about its centre (a rectangle, an
+// ellipse) this is the centre, whatever the point density along the wall.
+Eigen::Vector2d extentCentre(const std::vector<Eigen::Vector2d>& pts) {
+  std::vector<double> x(pts.size()), y(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    x[i] = pts[i].x();
+    y[i] = pts[i].y();
+  }
+  return {0.5 * (percentile(x, kExtentTrim) + percentile(x, 1 - kExtentTrim)),
+          0.5 * (percentile(y, kExtentTrim) + percentile(y, 1 - kExtentTrim))};
+}
+
+ShaftAxis::Sample fitBin(const std::vector<Eigen::Vector2d>& pts, double z,
+                         std::size_t min_points) {
+  ShaftAxis::Sample s;
+  s.z = z;
+  s.points = pts.size();
+  if (pts.size() < std::max<std::size_t>(min_points, 3)) return s;
+  double spread = 0;
+  const std::optional<Circle> circle = fitCircleRobust(pts, &spread);
+  if (circle && spread < kCircleSpread * circle->radius) {
+    s.centre = circle->centre;
+    s.fit = ShaftAxis::Fit::Circle;
+  } else {
+    s.centre = extentCentre(pts);
+    s.fit = ShaftAxis::Fit::Extent;
+  }
+  std::vector<double> r(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    r[i] = (pts[i] - s.centre).norm();
+  s.radius_m = median(r);
+  return s;
+}
+
+// Bins without a fit take the straight line between the nearest fitted bins (constant beyond the
+// ends), then a running median rejects single-bin outliers.
+void fillAndSmooth(std::vector<ShaftAxis::Sample>& s) {
+  const std::size_t n = s.size();
+  std::vector<std::size_t> fitted;
+  for (std::size_t i = 0; i < n; ++i)
+    if (s[i].fit != ShaftAxis::Fit::Interpolated) fitted.push_back(i);
+  if (fitted.empty())
+    throw std::invalid_argument(
+        "the reference volume holds no wall surface to estimate the shaft axis from");
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (s[i].fit != ShaftAxis::Fit::Interpolated) continue;
+    while (next < fitted.size() && fitted[next] < i)
+      ++next;
+    const std::size_t hi = fitted[std::min(next, fitted.size() - 1)];
+    const std::size_t lo = fitted[next == 0 ? 0 : next - 1];
+    const double t = hi == lo ? 0.0
+                              : (static_cast<double>(i) - static_cast<double>(lo)) /
+                                    (static_cast<double>(hi) - static_cast<double>(lo));
+    const double w = std::clamp(t, 0.0, 1.0);
+    s[i].centre = (1 - w) * s[lo].centre + w * s[hi].centre;
+    s[i].radius_m = (1 - w) * s[lo].radius_m + w * s[hi].radius_m;
+  }
+  if (n < static_cast<std::size_t>(kMedianWindow)) return;
+  const std::vector<ShaftAxis::Sample> raw = s;
+  const int half = kMedianWindow / 2;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::vector<double> x, y;
+    for (int d = -half; d <= half; ++d) {
+      const auto j = static_cast<std::ptrdiff_t>(i) + d;
+      if (j < 0 || j >= static_cast<std::ptrdiff_t>(n)) continue;
+      x.push_back(raw[static_cast<std::size_t>(j)].centre.x());
+      y.push_back(raw[static_cast<std::size_t>(j)].centre.y());
+    }
+    s[i].centre = {median(x), median(y)};
+  }
+}
+
+}  // namespace
+
+void ShaftAxisConfig::validate() const {
+  if (!(bin_m >= 0.05) || !std::isfinite(bin_m))
+    throw std::invalid_argument("shaft axis bin height must be at least 0.05 m, got " +
+                                std::to_string(bin_m));
+  if (!(max_normal_z > 0 && max_normal_z <= 1))
+    throw std::invalid_argument("shaft axis max_normal_z must be in (0, 1], got " +
+                                std::to_string(max_normal_z));
+}
+
+ShaftAxis::ShaftAxis(std::vector<Sample> samples, double bin_m)
+    : samples_(std::move(samples)), bin_m_(bin_m) {
+  if (samples_.empty()) throw std::invalid_argument("a shaft axis needs at least one sample");
+  if (!(bin_m_ > 0) || !std::isfinite(bin_m_))
+    throw std::invalid_argument("shaft axis bin height must be positive");
+  for (std::size_t i = 1; i < samples_.size(); ++i)
+    if (std::abs(samples_[i].z - samples_[i - 1].z - bin_m_) > 1e-6 * bin_m_)
+      throw std::invalid_argument("shaft axis samples must be evenly spaced by the bin height");
+}
+
+void ShaftAxis::locate(double z_world, std::size_t* i, double* t) const {
+  const double q = (z_world - samples_.front().z) / bin_m_;
+  const double last = static_cast<double>(samples_.size() - 1);
+  if (!(q > 0)) {  // below the lowest bin, or NaN
+    *i = 0;
+    *t = 0;
+  } else if (q >= last) {
+    *i = samples_.size() - 1;
+    *t = 0;
+  } else {
+    const double f = std::floor(q);
+    *i = static_cast<std::size_t>(f);
+    *t = q - f;
+  }
+}
+
+Eigen::Vector2d ShaftAxis::centreAt(double z_world) const {
+  if (samples_.empty()) return Eigen::Vector2d::Zero();
+  std::size_t i = 0;
+  double t = 0;
+  locate(z_world, &i, &t);
+  if (t == 0) return samples_[i].centre;
+  return (1 - t) * samples_[i].centre + t * samples_[i + 1].centre;
+}
+
+double ShaftAxis::radiusAt(double z_world) const {
+  if (samples_.empty()) return 0;
+  std::size_t i = 0;
+  double t = 0;
+  locate(z_world, &i, &t);
+  if (t == 0) return samples_[i].radius_m;
+  return (1 - t) * samples_[i].radius_m + t * samples_[i + 1].radius_m;
+}
+
+ShaftAxis::Polar ShaftAxis::polar(const Eigen::Vector3d& p_world) const {
+  const Eigen::Vector2d d = p_world.head<2>() - centreAt(p_world.z());
+  // atan2(east, north) turns clockwise from north, seen from above (z up).
+  double b = std::atan2(d.x(), d.y()) * (180.0 / std::numbers::pi);
+  if (b < 0) b += 360.0;
+  return {b >= 360.0 ? 0.0 : b, d.norm()};  // -1e-17 + 360 rounds to 360
+}
+
+double ShaftAxis::bearingDeg(const Eigen::Vector3d& p_world) const {
+  return polar(p_world).bearing_deg;
+}
+
+double ShaftAxis::radialDistance(const Eigen::Vector3d& p_world) const {
+  return (p_world.head<2>() - centreAt(p_world.z())).norm();
+}
+
+double ShaftAxis::typicalRadius() const {
+  std::vector<double> r;
+  for (const Sample& s : samples_)
+    r.push_back(s.radius_m);
+  return median(r);
+}
+
+double ShaftAxis::zMin() const {
+  return samples_.empty() ? 0 : samples_.front().z;
+}
+double ShaftAxis::zMax() const {
+  return samples_.empty() ? 0 : samples_.back().z;
+}
+
+ShaftAxis estimateShaftAxis(const SurfacePoints& wall, const ShaftAxisConfig& config) {
+  config.validate();
+  auto is_wall = [&](std::size_t i) {
+    return std::abs(static_cast<double>(wall.normals[i].z())) <= config.max_normal_z;
+  };
+  auto z_of = [&](std::size_t i) { return static_cast<double>(wall.points[i].z()); };
+  double z_lo = 0, z_hi = 0;  // relative to the origin
+  bool any = false;
+  for (std::size_t i = 0; i < wall.points.size(); ++i) {
+    if (!is_wall(i)) continue;
+    z_lo = any ? std::min(z_lo, z_of(i)) : z_of(i);
+    z_hi = any ? std::max(z_hi, z_of(i)) : z_of(i);
+    any = true;
+  }
+  if (!any)
+    throw std::invalid_argument(
+        "the reference volume holds no wall surface to estimate the shaft axis from");
+
+  const double lo = wall.origin.z() + z_lo;
+  const auto bins = static_cast<std::size_t>(std::floor((z_hi - z_lo) / config.bin_m)) + 1;
+  auto bin_of = [&](std::size_t i) {
+    return std::min(bins - 1, static_cast<std::size_t>((z_of(i) - z_lo) / config.bin_m));
+  };
+  // Two passes: count, then keep every stride-th point of each bin (at most kMaxPointsPerBin).
+  std::vector<std::size_t> count(bins, 0);
+  for (std::size_t i = 0; i < wall.points.size(); ++i)
+    if (is_wall(i)) ++count[bin_of(i)];
+  std::vector<std::vector<Eigen::Vector2d>> pts(bins);
+  std::vector<std::size_t> seen(bins, 0), stride(bins);
+  for (std::size_t b = 0; b < bins; ++b) {
+    stride[b] = std::max<std::size_t>(1, (count[b] + kMaxPointsPerBin - 1) / kMaxPointsPerBin);
+    pts[b].reserve(count[b] / stride[b] + 1);
+  }
+  const Eigen::Vector2d origin_xy = wall.origin.head<2>();
+  for (std::size_t i = 0; i < wall.points.size(); ++i) {
+    if (!is_wall(i)) continue;
+    const std::size_t b = bin_of(i);
+    if (seen[b]++ % stride[b] == 0)
+      pts[b].push_back(origin_xy + wall.points[i].head<2>().cast<double>());
+  }
+
+  std::vector<ShaftAxis::Sample> samples(bins);
+  tbb::parallel_for(std::size_t{0}, bins, [&](std::size_t b) {
+    samples[b] =
+        fitBin(pts[b], lo + (static_cast<double>(b) + 0.5) * config.bin_m, config.min_points);
+  });
+  fillAndSmooth(samples);
+  return ShaftAxis(std::move(samples), config.bin_m);
+}
+
+ShaftAxis estimateShaftAxis(const TsdVolume& reference, const ShaftAxisConfig& config,
+                            Progress& progress) {
+  config.validate();
+  if (reference.blockCount() == 0)
+    throw std::invalid_argument("the reference volume is empty: no shaft axis can be estimated");
+  const SurfacePoints wall = extractSurfacePoints(reference, progress);
+  progress.checkCancel();
+  return estimateShaftAxis(wall, config);
+}
+
+}  // namespace sw

@@ -1,0 +1,40 @@
+#include "core/cli/ChangeOptions.h"
+
+namespace sw::cli {
+
+void appendChangeOptions(std::vector<OptionSpec>& options) {
+  options.push_back(
+      {"--threshold", "M", "fixed detection threshold, metres (default: the level of detection)"});
+  options.push_back({"--registration", "M",
+                     "registration error for the level of detection, metres (default: measured)"});
+  options.push_back({"--min-area", "M2", "smallest change reported, square metres (0.02)"});
+}
+
+ChangeConfig changeConfigFrom(const Args& a) {
+  ChangeConfig c;
+  if (a.value("--threshold")) c.threshold_m = a.number("--threshold", 0, 1e-4, 1.0);
+  if (a.value("--registration")) c.registration_m = a.number("--registration", 0, 0.0, 1.0);
+  c.min_area_m2 = a.number("--min-area", c.min_area_m2, 0.0, 100.0);
+  return c;
+}
+
+void printChangeSummary(std::FILE* to, const ChangeSet& set) {
+  const DetectionLimit& l = set.limit;
+  std::fprintf(to,
+               "compared %.0f m2 of wall in %.1f s; detection limit %.1f mm (%s: surface noise "
+               "%.1f mm, registration %.1f mm %s)\n",
+               set.coverage.compared_m2, set.seconds, l.threshold_m * 1e3,
+               l.fixed ? "fixed" : "LoD95", l.surface_noise_m * 1e3, l.registration_m * 1e3,
+               l.registration_source.c_str());
+  std::fprintf(to, "  seen by one campaign only: %.0f m2 reference, %.0f m2 current (%zu areas)\n",
+               set.coverage.reference_only_m2, set.coverage.current_only_m2, set.uncovered.size());
+  std::fprintf(to, "  %zu change%s\n", set.changes.size(), set.changes.size() == 1 ? "" : "s");
+  for (const DetectedChange& c : set.changes)
+    std::fprintf(to,
+                 "  #%-3d %-4s depth %7.2f m  bearing %5.1f deg  %5.2f m2  max %5.1f mm  "
+                 "mean %5.1f mm  score %.2f\n",
+                 c.id, toString(c.kind), c.depth_m, c.bearing_deg, c.area_m2,
+                 c.max_displacement_m * 1e3, c.mean_displacement_m * 1e3, c.score);
+}
+
+}  // namespace sw::cli

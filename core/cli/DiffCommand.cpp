@@ -1,0 +1,83 @@
+// shaftwatch diff REFERENCE CURRENT --out changes.json [--threshold M] [--registration M]
+//                 [--min-area M2] [--voxel M] [--projection NAME]
+#include <cstdio>
+#include <string>
+
+#include "core/campaign/Campaign.h"
+#include "core/change/ChangeDetection.h"
+#include "core/change/ChangesFile.h"
+#include "core/cli/Args.h"
+#include "core/cli/ChangeOptions.h"
+#include "core/cli/Commands.h"
+#include "core/cli/CommonOptions.h"
+#include "core/tsd/Fusion.h"
+#include "core/tsd/VolumeFile.h"
+#include "core/util/Error.h"
+#include "core/util/FileIO.h"
+
+namespace sw::cli {
+namespace {
+
+// A volume file as it is, or a campaign fused here (on `origin` when given, so that both
+// volumes share one lattice).
+TsdVolume volumeOf(const std::filesystem::path& path, const FuseConfig& fuse,
+                   const std::optional<Eigen::Vector3d>& origin, Progress& progress) {
+  if (looksLikeVolumeFile(path)) return loadVolume(path, progress).volume;
+  const Campaign campaign = loadCampaign(path);
+  if (campaign.frames.empty())
+    throw InputError(displayName(path), InputLocation::atKey("frames"),
+                     "the campaign has no frames");
+  FuseConfig config = fuse;
+  if (origin) config.origin = origin;
+  return fuseCampaign(campaign, config, progress).volume;
+}
+
+}  // namespace
+
+int runDiff(const std::vector<std::string>& args, Progress& progress) {
+  std::vector<OptionSpec> options = {
+      {"--out", "FILE", "where to write changes.json"},
+      {"--voxel", "M", "voxel size for fusing campaigns, metres (0.02)"},
+      {"--projection", "NAME", "points campaigns: cube-map (default) or cylindrical"}};
+  appendChangeOptions(options);
+  const Args a(args, options, 2, 2);
+  const std::filesystem::path out = a.required("--out");
+  checkOutputFile("--out", out);
+  const std::filesystem::path reference_path = a.positional()[0];
+  const std::filesystem::path current_path = a.positional()[1];
+  const ChangeConfig change = changeConfigFrom(a);
+
+  FuseConfig fuse;
+  fuse.projection = projectionOption(a);
+  VolumeConfig& v = fuse.volume;
+  v.voxel_size_m = a.number("--voxel", v.voxel_size_m, 0.001, 1.0);
+  v.truncation_m = 3 * v.voxel_size_m;
+  v.free_space_m = defaultFreeSpaceBand(v.voxel_size_m, v.truncation_m);
+
+  const TsdVolume reference = volumeOf(reference_path, fuse, std::nullopt, progress);
+  const TsdVolume current = volumeOf(current_path, fuse, reference.origin(), progress);
+  if (reference.blockCount() == 0)
+    throw InputError(displayName(reference_path), "has no observed surface to compare");
+  if (current.blockCount() == 0)
+    throw InputError(displayName(current_path), "has no observed surface to compare");
+  if (reference.config().voxel_size_m != current.config().voxel_size_m)
+    throw InputError(displayName(current_path),
+                     "its voxel size (" + std::to_string(current.config().voxel_size_m) +
+                         " m) differs from the reference's (" +
+                         std::to_string(reference.config().voxel_size_m) +
+                         " m); fuse both at one voxel size");
+  const ChangeSet set = detectChanges(reference, current, change, progress);
+
+  ChangesSources sources;
+  sources.reference = displayName(reference_path);
+  sources.current = displayName(current_path);
+  sources.created_by = std::string("shaftwatch ") + SHAFTWATCH_VERSION + " diff";
+  sources.extra_parameters["voxel_size_m"] = reference.config().voxel_size_m;
+  sources.extra_parameters["truncation_m"] = reference.config().truncation_m;
+  saveChanges(out, changesToJson(set, change, sources));
+  printChangeSummary(stdout, set);
+  std::printf("  wrote %s\n", out.string().c_str());
+  return 0;
+}
+
+}  // namespace sw::cli

@@ -1,0 +1,72 @@
+// Change detection on simulated shafts with known answers: the two campaigns fused from the poses
+// a perfect alignment gives, so that these figures measure the detector alone (the inspect tests
+// add the alignment).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/sim/Presets.h"
+#include "support/ChangeScenes.h"
+#include "support/ChangeScorer.h"
+
+namespace sw {
+namespace {
+
+TEST(ChangeDetection, FindsTheDemoChangesWithTheDefaults) {
+  const sim::SimConfig config = sim::presetConfig("demo", 1);
+  const test::ComparedScene scene = test::simulateAndCompare(config, "demo, perfect alignment");
+  const test::ScoreReport score =
+      test::scoreChanges(scene.changes.changes, scene.truth.changes, test::issueFilter());
+  SCOPED_TRACE(test::describe(score));
+  EXPECT_GE(score.precision, 0.95);
+  EXPECT_GE(score.recall, 0.9);
+  EXPECT_GE(score.kind_accuracy, 0.95);
+  EXPECT_LE(score.median_center_error_m, 0.10);
+  EXPECT_LE(score.median_displacement_error_m, 0.01);
+  // The optional missing bunton (footprint 0.25 m) is found too, as a loss.
+  EXPECT_EQ(score.optional_matched, 1u);
+  // The detection limit is measured from the data and written with the result.
+  const DetectionLimit& limit = scene.changes.limit;
+  EXPECT_EQ(limit.registration_source, "measured");
+  EXPECT_GT(limit.samples, 10000u);
+  EXPECT_GT(limit.surface_noise_m, 0.0005);
+  EXPECT_LT(limit.lod95_m, 0.02);
+  EXPECT_DOUBLE_EQ(limit.threshold_m, std::max(limit.lod95_m, ChangeConfig{}.min_threshold_m));
+}
+
+TEST(ChangeDetection, NoChangeGivesNoFalseChange) {
+  sim::SimConfig config = sim::presetConfig("demo", 2);
+  config.preset = "demo-nochange";
+  config.changes.clear();
+  config.shaft_length_m = 15;
+  const test::ComparedScene scene = test::simulateAndCompare(config, "demo without changes");
+  // At most 1 false change per 100 m of shaft: none on these 15 m.
+  EXPECT_EQ(scene.changes.changes.size(), 0u);
+  EXPECT_GT(scene.changes.coverage.compared_m2, 200.0);  // 2.5 m radius x 14 m of wall and more
+}
+
+TEST(ChangeDetection, AChangeOnlyOneCampaignSawIsNotCoveredRatherThanAChange) {
+  sim::SimConfig config = sim::presetConfig("demo", 3);
+  config.preset = "demo-half";
+  const test::ComparedScene scene = test::simulateAndCompare(
+      config, "demo, current stops at 11 m", ChangeConfig{}, FuseConfig{}, /*current_frames=*/21);
+  // The current campaign's last frame is at 11 m and sees about 3.5 m further: the spall at
+  // 15.5 m and the missing bunton at 18 m lie beyond it.
+  for (const DetectedChange& c : scene.changes.changes)
+    EXPECT_LT(c.depth_m, 14.8) << "change " << c.id << " at " << c.depth_m << " m";
+  bool reference_only_below = false;
+  for (const UncoveredArea& u : scene.changes.uncovered)
+    if (u.seen_by == "reference" && u.z_min < -16 && u.z_max > -14) reference_only_below = true;
+  EXPECT_TRUE(reference_only_below);
+  EXPECT_GT(scene.changes.coverage.reference_only_m2, 100.0);
+  // The changes the current did see are still found: the fallen block at 5.8 m and the bulge
+  // at 8 m. (Near the end of its coverage, seen from one side only, the current wall still
+  // shows a few false changes of 1.5 to 2 cm: docs/change-detection.md, "Known limits".)
+  const test::ScoreReport score =
+      test::scoreChanges(scene.changes.changes, scene.truth.changes, test::issueFilter());
+  EXPECT_EQ(score.tp, 2u) << test::describe(score);
+  EXPECT_EQ(score.missed_truth.size(), 2u) << test::describe(score);
+}
+
+}  // namespace
+}  // namespace sw
