@@ -193,62 +193,6 @@ double normalCdf(double x) {
 
 }  // namespace
 
-void ShaftCentreLine::add(double z_world, const Eigen::Vector2d& centre_xy, double weight) {
-  z_.push_back(z_world);
-  c_.push_back(centre_xy);
-  w_.push_back(weight);
-}
-
-void ShaftCentreLine::finish(double window_m) {
-  std::vector<std::size_t> order(z_.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return z_[a] < z_[b]; });
-  std::vector<double> z(order.size()), w(order.size());
-  std::vector<Eigen::Vector2d> c(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    z[i] = z_[order[i]];
-    w[i] = w_[order[i]];
-    c[i] = c_[order[i]];
-  }
-  // Running window with prefix sums.
-  std::vector<double> sw(z.size() + 1, 0);
-  std::vector<Eigen::Vector2d> sc(z.size() + 1, Eigen::Vector2d::Zero());
-  for (std::size_t i = 0; i < z.size(); ++i) {
-    sw[i + 1] = sw[i] + w[i];
-    sc[i + 1] = sc[i] + w[i] * c[i];
-  }
-  std::vector<Eigen::Vector2d> smooth(z.size());
-  std::size_t lo = 0, hi = 0;
-  for (std::size_t i = 0; i < z.size(); ++i) {
-    while (z[lo] < z[i] - window_m)
-      ++lo;
-    while (hi < z.size() && z[hi] <= z[i] + window_m)
-      ++hi;
-    smooth[i] = (sc[hi] - sc[lo]) / (sw[hi] - sw[lo]);
-  }
-  z_ = std::move(z);
-  w_ = std::move(w);
-  c_ = std::move(smooth);
-}
-
-Eigen::Vector2d ShaftCentreLine::centreAt(double z_world) const {
-  if (z_.empty()) return Eigen::Vector2d::Zero();
-  const auto it = std::lower_bound(z_.begin(), z_.end(), z_world);
-  if (it == z_.begin()) return c_.front();
-  if (it == z_.end()) return c_.back();
-  const std::size_t i = static_cast<std::size_t>(it - z_.begin());
-  const double t = (z_world - z_[i - 1]) / (z_[i] - z_[i - 1]);
-  return (1 - t) * c_[i - 1] + t * c_[i];
-}
-
-double ShaftCentreLine::bearingDeg(const Eigen::Vector3d& p_world) const {
-  const Eigen::Vector2d d = p_world.head<2>() - centreAt(p_world.z());
-  double b = std::atan2(d.x(), d.y()) * 180 / std::numbers::pi;
-  if (b < 0) b += 360;
-  return b >= 360 ? 0 : b;
-}
-
 std::vector<std::vector<std::size_t>> clusterVoxels(const std::vector<ChangedVoxel>& voxels,
                                                     double gap_voxels) {
   std::unordered_map<VoxelIndex, std::size_t, VoxelHash> index;

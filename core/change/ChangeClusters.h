@@ -9,6 +9,7 @@
 
 #include "core/change/ChangeDetection.h"
 #include "core/change/Changes.h"
+#include "core/change/ShaftAxis.h"
 #include "core/tsd/TsdVolume.h"
 
 namespace sw {
@@ -18,30 +19,13 @@ struct ChangedVoxel {
   ChangeKind kind;
 };
 
-// The shaft's centre line from the reference wall's centroid per voxel layer, smoothed along
-// depth: where bearings are measured from.
-class ShaftCentreLine {
- public:
-  void add(double z_world, const Eigen::Vector2d& centre_xy, double weight);
-  // Sorts the layers and averages each over +-window_m of depth.
-  void finish(double window_m);
-  bool empty() const { return z_.empty(); }
-  Eigen::Vector2d centreAt(double z_world) const;
-  // Degrees clockwise from +y (north), [0, 360).
-  double bearingDeg(const Eigen::Vector3d& p_world) const;
-
- private:
-  std::vector<double> z_, w_;
-  std::vector<Eigen::Vector2d> c_;
-};
-
 struct ClusterContext {
   const TsdVolume& reference;
   const TsdVolume& current;
   Eigen::Vector3i offset;  // (current origin - reference origin) / voxel
   const ChangeConfig& config;
   const DetectionLimit& limit;
-  const ShaftCentreLine& axis;
+  const ShaftAxis& axis;
 };
 
 // Groups of indices into `voxels`: 26-connected voxels of one kind, and groups of one kind

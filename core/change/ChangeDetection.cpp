@@ -186,9 +186,6 @@ struct SlabOutput {
   std::vector<ChangedVoxel> changed;
   std::vector<ChangedVoxel> uncovered;  // kind: Gain = seen by the current only
   double compared_surface = 0, reference_only_surface = 0, current_only_surface = 0;  // voxels
-  // Per voxel layer: sum and count of reference wall voxels, for the shaft axis.
-  std::array<Eigen::Vector2d, kBlockSide> wall_sum{};
-  std::array<double, kBlockSide> wall_count{};
 };
 
 cv::Mat structuringElement(int radius) {
@@ -414,7 +411,6 @@ SlabOutput compareSlab(const Slab& slab, const TsdVolume& reference, const TsdVo
                        const ChangeConfig& config) {
   const float registration_t = 1.96f * limits.registration_m;
   SlabOutput out;
-  out.wall_sum.fill(Eigen::Vector2d::Zero());  // Eigen leaves a default-constructed vector unset
   SlabComparer comparer(slab, reference, current, offset, config);
   if (limits.inv_n_typical > 0)
     comparer.setMaxInverseWeight(limits.inv_n_typical /
@@ -443,11 +439,6 @@ SlabOutput compareSlab(const Slab& slab, const TsdVolume& reference, const TsdVo
       for (int col = 0; col < w; ++col) {
         const float a = rr[col], b = cr[col];
         const bool a_wall = std::abs(a) < 0.5f, b_wall = std::abs(b) < 0.5f;
-        if (a_wall) {
-          out.wall_sum[static_cast<std::size_t>(layer)] +=
-              Eigen::Vector2d(slab.x0 + col, slab.y0 + row);
-          out.wall_count[static_cast<std::size_t>(layer)] += 1;
-        }
         if (std::isnan(a) || std::isnan(b)) {
           if (a_wall && std::isnan(b)) ro[col] = 255;
           if (b_wall && std::isnan(a)) co[col] = 255;
@@ -491,6 +482,11 @@ SlabOutput compareSlab(const Slab& slab, const TsdVolume& reference, const TsdVo
 }  // namespace
 
 ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current,
+                        const ChangeConfig& config, Progress& progress) {
+  return detectChanges(reference, current, nullptr, config, progress);
+}
+
+ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current, const ShaftAxis* axis,
                         const ChangeConfig& config, Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
   config.validate();
@@ -564,7 +560,6 @@ ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current,
   progress.checkCancel();
 
   std::vector<ChangedVoxel> changed, uncovered;
-  ShaftCentreLine axis;
   for (std::size_t i = 0; i < slabs.size(); ++i) {
     SlabOutput& o = outputs[i];
     changed.insert(changed.end(), o.changed.begin(), o.changed.end());
@@ -573,24 +568,17 @@ ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current,
     set.coverage.compared_m2 += o.compared_surface * voxel_area;
     set.coverage.reference_only_m2 += o.reference_only_surface * voxel_area;
     set.coverage.current_only_m2 += o.current_only_surface * voxel_area;
-    for (int layer = 0; layer < kBlockSide; ++layer) {
-      const std::size_t l = static_cast<std::size_t>(layer);
-      if (o.wall_count[l] > 0)
-        axis.add(reference.origin().z() + voxel * (slabs[i].bz * kBlockSide + layer),
-                 reference.origin().head<2>() + voxel * o.wall_sum[l] / o.wall_count[l],
-                 o.wall_count[l]);
-    }
     o = SlabOutput{};
   }
   if (!slabs.empty()) {
     set.z_min = reference.origin().z() + voxel * slabs.front().bz * kBlockSide;
     set.z_max = reference.origin().z() + voxel * (slabs.back().bz * kBlockSide + kBlockSide - 1);
   }
-  axis.finish(0.5);
 
   progress.update("measuring changes", 0);
   progress.checkCancel();
-  ClusterContext context{reference, current, offset, config, limit, axis};
+  const ShaftAxis own_axis = axis ? ShaftAxis{} : estimateShaftAxis(reference, {}, progress);
+  ClusterContext context{reference, current, offset, config, limit, axis ? *axis : own_axis};
   set.changes = measureChanges(changed, context);
   set.uncovered = measureUncovered(uncovered, context);
   // The old wall behind a gain (and the new one behind a loss) is seen by one campaign only by

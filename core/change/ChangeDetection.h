@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "core/change/Changes.h"
+#include "core/change/ShaftAxis.h"
 #include "core/tsd/TsdVolume.h"
 #include "core/util/Progress.h"
 
@@ -55,5 +56,9 @@ struct ChangeConfig {
 ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current,
                         const ChangeConfig& config = {},
                         Progress& progress = NullProgress::instance());
+// The same with the shaft axis (bearings are measured about it) already estimated from the
+// reference; nullptr estimates it here.
+ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current, const ShaftAxis* axis,
+                        const ChangeConfig& config, Progress& progress = NullProgress::instance());
 
 }  // namespace sw

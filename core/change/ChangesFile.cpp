@@ -9,6 +9,7 @@
 #include "core/util/Error.h"
 #include "core/util/FileIO.h"
 #include "core/util/JsonReader.h"
+#include "core/util/JsonWriter.h"
 
 namespace sw {
 using nlohmann::json;
@@ -19,17 +20,6 @@ constexpr const char* kFormat = "shaftwatch-changes";
 constexpr int kVersion = 1;
 // Axes written by a PCA are orthonormal to 1e-15; other writers may print fewer digits.
 constexpr double kAxesTolerance = 1e-3;
-
-json vec3(const Eigen::Vector3d& v) {
-  return json::array({v.x(), v.y(), v.z()});
-}
-
-json rows(const Eigen::Matrix3d& m) {
-  json a = json::array();
-  for (int r = 0; r < 3; ++r)
-    a.push_back(vec3(m.row(r).transpose()));
-  return a;
-}
 
 json optionalNumber(const std::optional<double>& v) {
   return v ? json(*v) : json(nullptr);
@@ -62,9 +52,9 @@ json parameters(const ChangeConfig& c, const json& extra) {
 }
 
 void putBox(json& j, const Box3& b) {
-  j["center"] = vec3(b.center);
-  j["extent"] = vec3(b.extent);
-  j["axes"] = rows(b.axes);
+  j["center"] = jsonVec3(b.center);
+  j["extent"] = jsonVec3(b.extent);
+  j["axes"] = jsonRows(b.axes);
 }
 
 json changeJson(const DetectedChange& c) {

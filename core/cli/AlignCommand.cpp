@@ -68,10 +68,7 @@ int runAlign(const std::vector<std::string>& args, Progress& progress) {
 
   AlignConfig config;
   config.fuse.projection = projectionOption(a);
-  VolumeConfig& v = config.fuse.volume;
-  v.voxel_size_m = a.number("--voxel", v.voxel_size_m, 0.001, 1.0);
-  v.truncation_m = 3 * v.voxel_size_m;
-  v.free_space_m = defaultFreeSpaceBand(v.voxel_size_m, v.truncation_m);
+  config.fuse.volume = voxelOption(a);
   config.frame.hold_tilt = !a.flag("--free-tilt");
   config.frame.search_extent_m = a.number("--search", config.frame.search_extent_m, 0.0, 5.0);
   config.fuse_scene = scene_path.has_value();

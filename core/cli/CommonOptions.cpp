@@ -11,4 +11,12 @@ PointsProjection projectionOption(const Args& a) {
   throw UsageError("--projection must be cube-map or cylindrical, not " + quotedToken(*p));
 }
 
+VolumeConfig voxelOption(const Args& a) {
+  VolumeConfig v;
+  v.voxel_size_m = a.number("--voxel", v.voxel_size_m, 0.001, 1.0);
+  v.truncation_m = 3 * v.voxel_size_m;
+  v.free_space_m = defaultFreeSpaceBand(v.voxel_size_m, v.truncation_m);
+  return v;
+}
+
 }  // namespace sw::cli

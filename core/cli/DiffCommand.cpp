@@ -49,10 +49,7 @@ int runDiff(const std::vector<std::string>& args, Progress& progress) {
 
   FuseConfig fuse;
   fuse.projection = projectionOption(a);
-  VolumeConfig& v = fuse.volume;
-  v.voxel_size_m = a.number("--voxel", v.voxel_size_m, 0.001, 1.0);
-  v.truncation_m = 3 * v.voxel_size_m;
-  v.free_space_m = defaultFreeSpaceBand(v.voxel_size_m, v.truncation_m);
+  fuse.volume = voxelOption(a);
 
   const TsdVolume reference = volumeOf(reference_path, fuse, std::nullopt, progress);
   const TsdVolume current = volumeOf(current_path, fuse, reference.origin(), progress);

@@ -22,6 +22,9 @@
 #include "core/campaign/Campaign.h"
 #include "core/change/ChangeDetection.h"
 #include "core/change/ChangesFile.h"
+#include "core/change/CrossSection.h"
+#include "core/change/DevelopedView.h"
+#include "core/change/ShaftAxis.h"
 #include "core/cli/Args.h"
 #include "core/cli/ChangeOptions.h"
 #include "core/cli/Commands.h"
@@ -227,10 +230,8 @@ int runInspect(const std::vector<std::string>& args, Progress& progress) {
 
   AlignConfig align;
   align.fuse.projection = projectionOption(a);
-  VolumeConfig& v = align.fuse.volume;
-  v.voxel_size_m = a.number("--voxel", v.voxel_size_m, 0.001, 1.0);
-  v.truncation_m = 3 * v.voxel_size_m;
-  v.free_space_m = defaultFreeSpaceBand(v.voxel_size_m, v.truncation_m);
+  align.fuse.volume = voxelOption(a);
+  const VolumeConfig& v = align.fuse.volume;
 
   // Both campaigns are read first: a bad one is reported before minutes of fusion.
   const Campaign reference = loadCampaign(reference_path);
@@ -310,22 +311,36 @@ int runInspect(const std::vector<std::string>& args, Progress& progress) {
   const bool compared = runStep(dir, "changes", fp_changes, [&] {
     if (!model) model = loadVolume(reference_volume, progress).volume;
     const TsdVolume aligned = loadVolume(current_volume, progress).volume;
-    const ChangeSet set = detectChanges(*model, aligned, change, progress);
+    const ShaftAxis axis = estimateShaftAxis(*model, {}, progress);
+    const ChangeSet set = detectChanges(*model, aligned, &axis, change, progress);
 
     // Images first, then changes.json and the summary: the files a reader looks for last.
     const fs::path images = out / "images";
     fs::remove_all(images);
     fs::create_directories(images);
+    // The developed view of the whole wall, and per change the reference and current slices
+    // and the cross-section with both outlines.
+    const DisplacementGrid grid = sampleDisplacement(*model, aligned, axis, {}, progress);
+    writeDevelopedViewPng(images / "developed-view.png", grid, set, axis);
     for (const DetectedChange& c : set.changes) {
+      progress.checkCancel();
       const double z = c.box.center.z();
       char name[64];
       for (const auto& [volume, which] :
            {std::pair<const TsdVolume*, const char*>{&*model, "reference"},
-            std::pair{&aligned, "current"}}) {
+            std::pair<const TsdVolume*, const char*>{&aligned, "current"}}) {
         const SliceImage slice = extractSlice(*volume, z);
         if (slice.empty()) continue;
         std::snprintf(name, sizeof name, "change-%03d-%s.png", c.id, which);
         writeSlicePng(images / name, slice);
+      }
+      std::snprintf(name, sizeof name, "change-%03d-section.png", c.id);
+      try {
+        writeCrossSectionPng(images / name, *model, aligned, axis, c);
+      } catch (const std::invalid_argument& e) {
+        // A change at the very end of a volume may have no outline of one campaign there.
+        std::fprintf(stderr, "shaftwatch inspect: no cross-section for change %d: %s\n", c.id,
+                     e.what());
       }
     }
     ChangesSources sources;

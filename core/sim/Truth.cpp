@@ -3,24 +3,14 @@
 #include <cmath>
 
 #include "core/util/Error.h"
-#include "core/util/JsonReader.h"
 #include "core/util/FileIO.h"
+#include "core/util/JsonReader.h"
+#include "core/util/JsonWriter.h"
 
 namespace sw::sim {
 using nlohmann::json;
 
 namespace {
-
-json vec3(const Eigen::Vector3d& v) {
-  return json::array({v.x(), v.y(), v.z()});
-}
-
-json rows(const Eigen::Matrix3d& m) {
-  json a = json::array();
-  for (int r = 0; r < 3; ++r)
-    a.push_back(vec3(m.row(r).transpose()));
-  return a;
-}
 
 json poses(const std::vector<Pose>& list) {
   json a = json::array();
@@ -85,16 +75,16 @@ json truthToJson(const SimConfig& config, const ShaftModel& model, const Traject
     json jc;
     jc["kind"] = c.gain ? "gain" : "loss";
     jc["type"] = toString(c.type);
-    jc["center"] = vec3(c.box.center);
-    jc["extent"] = vec3(c.box.extent);
-    jc["axes"] = rows(c.box.axes);
+    jc["center"] = jsonVec3(c.box.center);
+    jc["extent"] = jsonVec3(c.box.extent);
+    jc["axes"] = jsonRows(c.box.axes);
     jc["max_displacement_m"] = c.max_displacement_m;
     jc["description"] = c.description;
     jc["depth_m"] = c.depth_m;
     jc["bearing_deg"] = c.bearing_deg;
     // Rows are row vectors: a row a maps to (R a^T)^T = a R^T.
-    jc["ref_frame"] = {{"center", vec3(M * c.box.center)},
-                       {"axes", rows(c.box.axes * M.linear().transpose())}};
+    jc["ref_frame"] = {{"center", jsonVec3(M * c.box.center)},
+                       {"axes", jsonRows(c.box.axes * M.linear().transpose())}};
     changes.push_back(std::move(jc));
   }
   j["changes"] = std::move(changes);

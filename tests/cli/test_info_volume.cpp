@@ -124,7 +124,7 @@ INSTANTIATE_TEST_SUITE_P(
                "byte 0: not a ShaftWatch volume file"},
         Damage{"newer.swvol", [](std::string& b) { b[8] = 7; },
                "byte 8: written by a newer ShaftWatch (format version 7; this build reads up "
-               "to 1)"}),
+               "to 2)"}),
     [](const ::testing::TestParamInfo<Damage>& i) {
       std::string n = i.param.file;
       return n.substr(0, n.find('.'));

@@ -175,8 +175,10 @@ TEST(ChangesFile, RoundTripKeepsEveryFieldExactly) {
   EXPECT_EQ(p.at("closing_px").get<int>(), defaults.closing_px);
   EXPECT_EQ(p.at("max_displacement_m").get<double>(), defaults.max_displacement_m);
   EXPECT_EQ(p.at("min_weight").get<int>(), defaults.min_weight);
+  EXPECT_EQ(p.at("min_weight_ratio").get<double>(), defaults.min_weight_ratio);
+  EXPECT_EQ(p.at("min_typical_weight").get<double>(), defaults.min_typical_weight);
   EXPECT_EQ(p.at("voxel_m").get<double>(), 0.02);
-  EXPECT_EQ(p.size(), 12u);
+  EXPECT_EQ(p.size(), 14u);
 }
 
 TEST(ChangesFile, SameSetGivesSameBytesAndRewritingIsStable) {

@@ -327,9 +327,12 @@ TEST_F(VolumeFileDamage, BadMagic) {
 
 TEST_F(VolumeFileDamage, UnsupportedVersion) {
   std::string f = good_;
-  put<std::uint32_t>(f, 8, 2);
+  put<std::uint32_t>(f, 8, 3);
   expectRefused(
-      f, "byte 8: written by a newer ShaftWatch (format version 2; this build reads up to 1)");
+      f, "byte 8: written by a newer ShaftWatch (format version 3; this build reads up to 2)");
+  // A version 1 file whose preamble says 2: the header disagrees.
+  put<std::uint32_t>(f, 8, 2);
+  expectRefused(f, "version: must be 2, the format version in the binary preamble, not 1");
   put<std::uint32_t>(f, 8, 0);
   expectRefused(f, "byte 8: unsupported format version 0");
 }
@@ -667,6 +670,45 @@ TEST(VolumeFileOnDisk, LooksLikeVolumeFile) {
   EXPECT_FALSE(looksLikeVolumeFile(tmp / "d.swvol"));
   EXPECT_FALSE(looksLikeVolumeFile(tmp.path()));
   EXPECT_FALSE(looksLikeVolumeFile(tmp / "missing"));
+}
+
+}  // namespace
+}  // namespace sw
+
+namespace sw {
+namespace {
+
+// Format version 2: the free-space cells seen through (FreeSpace.h) travel with the volume.
+TEST(VolumeFileFreeSpace, RoundTripsAsVersion2) {
+  TsdVolume v = makeVolume(plain(), {{0, 0, 0}});
+  v.freeSpace().brick({-1, 0, 2})[7] = FreeCell{3, 5};
+  v.freeSpace().brick({4, -2, 0})[511] = FreeCell{255, 255};
+  const std::string file = bytesOf(v);
+  std::uint32_t version = 0;
+  std::memcpy(&version, file.data() + 8, 4);
+  EXPECT_EQ(version, 2u);
+  const LoadedVolume back = parse(file);
+  EXPECT_TRUE(back.volume.identical(v));
+  EXPECT_EQ(back.volume.freeSpace().brickCount(), 2u);
+  EXPECT_EQ(back.volume.freeSpace().cell({-8 + 7, 0, 16}), (FreeCell{3, 5}));
+  EXPECT_TRUE(back.volume.freeSpace().seenFree(VoxelIndex{4 * (32 + 7), 4 * (-16 + 7), 4 * 7}));
+  // Without free space the file is version 1, as before.
+  std::memcpy(&version, bytesOf(makeVolume(plain(), {{0, 0, 0}})).data() + 8, 4);
+  EXPECT_EQ(version, 1u);
+}
+
+TEST(VolumeFileFreeSpace, RefusesACellSeenThroughMoreOftenThanSeen) {
+  TsdVolume v = makeVolume(plain(), {});
+  v.freeSpace().brick({0, 0, 0})[3] = FreeCell{2, 1};
+  try {
+    parse(bytesOf(v));
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(test::contains(e.what(),
+                               "free-space brick (0, 0, 0), cell 3: seen through in "
+                               "more frames (2) than seen (1)"))
+        << e.what();
+  }
 }
 
 }  // namespace
