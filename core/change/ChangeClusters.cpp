@@ -67,23 +67,18 @@ float knownAt(const TsdVolume& volume, const Eigen::Vector3d& p_world) {
   return volume.freeSpace().seenFree(v) ? 1.0f : kNaN;
 }
 
-struct SurfaceSample {
-  Eigen::Vector3d p_world;
-  Eigen::Vector3d normal;  // into free space of its own volume; zero when unknown
-};
-
-// Zero crossings of `volume` on the voxel edges touching the cluster, each edge once.
-std::vector<SurfaceSample> clusterSurface(const TsdVolume& volume, const Eigen::Vector3i& offset,
-                                          const std::vector<VoxelIndex>& cluster,
-                                          const std::unordered_set<VoxelIndex, VoxelHash>& in,
-                                          const Eigen::Vector3d& reference_origin, double voxel,
-                                          int min_weight) {
+// Zero crossings of `volume` on the voxel edges touching the cluster, each edge once (world).
+std::vector<Eigen::Vector3d> clusterSurface(const TsdVolume& volume, const Eigen::Vector3i& offset,
+                                            const std::vector<VoxelIndex>& cluster,
+                                            const std::unordered_set<VoxelIndex, VoxelHash>& in,
+                                            const Eigen::Vector3d& reference_origin, double voxel,
+                                            int min_weight) {
   auto value = [&](const VoxelIndex& v_ref) {
     const Voxel v =
         volume.voxel({v_ref.x - offset.x(), v_ref.y - offset.y(), v_ref.z - offset.z()});
     return v.weight >= min_weight ? v.tsd() : kNaN;
   };
-  std::vector<SurfaceSample> out;
+  std::vector<Eigen::Vector3d> out;
   for (const VoxelIndex& v : cluster) {
     const float a = value(v);
     if (std::isnan(a)) continue;
@@ -97,14 +92,7 @@ std::vector<SurfaceSample> clusterSurface(const TsdVolume& volume, const Eigen::
         const double t = a / (a - b);
         Eigen::Vector3d p_vox(v.x, v.y, v.z);
         p_vox[axis] += dir * t;
-        SurfaceSample s;
-        s.p_world = reference_origin + voxel * p_vox;
-        Eigen::Vector3f g;
-        if (volume.interpolate(volume.toVolume(s.p_world), &g) && g.norm() > 0)
-          s.normal = g.normalized().cast<double>();
-        else
-          s.normal.setZero();
-        out.push_back(s);
+        out.push_back(reference_origin + voxel * p_vox);
       }
   }
   return out;
@@ -263,9 +251,9 @@ std::vector<DetectedChange> measureChanges(const std::vector<ChangedVoxel>& voxe
     for (std::size_t i : group)
       cluster.push_back(voxels[i].v);
     const std::unordered_set<VoxelIndex, VoxelHash> in(cluster.begin(), cluster.end());
-    const std::vector<SurfaceSample> cur = clusterSurface(
+    const std::vector<Eigen::Vector3d> cur = clusterSurface(
         ctx.current, ctx.offset, cluster, in, ctx.reference.origin(), voxel, ctx.config.min_weight);
-    const std::vector<SurfaceSample> ref =
+    const std::vector<Eigen::Vector3d> ref =
         clusterSurface(ctx.reference, Eigen::Vector3i::Zero(), cluster, in, ctx.reference.origin(),
                        voxel, ctx.config.min_weight);
     if (cur.size() + ref.size() < 8) continue;
@@ -275,7 +263,7 @@ std::vector<DetectedChange> measureChanges(const std::vector<ChangedVoxel>& voxe
     // surface of the other campaign, taken only at points on the kind's side of that surface
     // (the reference tsd at a current wall point is positive for a gain).
     const bool from_current = kind == ChangeKind::Gain;
-    const std::vector<SurfaceSample>& own = from_current ? cur : ref;
+    const std::vector<Eigen::Vector3d>& own = from_current ? cur : ref;
     const TsdVolume& other = from_current ? ctx.reference : ctx.current;
     const Eigen::Vector3i other_offset = from_current ? Eigen::Vector3i::Zero() : ctx.offset;
     Eigen::Vector3i lo(cluster.front().x, cluster.front().y, cluster.front().z), hi = lo;
@@ -293,13 +281,13 @@ std::vector<DetectedChange> measureChanges(const std::vector<ChangedVoxel>& voxe
     if (!other_points.empty()) {
       const CloudKdTree tree(std::move(other_points));
       const float max_m = static_cast<float>(ctx.config.max_displacement_m);
-      for (const SurfaceSample& s : own) {
-        const float t = knownAt(other, s.p_world);
+      for (const Eigen::Vector3d& s : own) {
+        const float t = knownAt(other, s);
         // Where the other campaign knows nothing, or the point lies on the wrong side of its
         // wall, the point says nothing about this change's displacement.
         if (!(t > 0)) continue;
         CloudNeighbour n;
-        if (tree.nearest(s.p_world.cast<float>(), max_m, &n))
+        if (tree.nearest(s.cast<float>(), max_m, &n))
           displacement.push_back(std::sqrt(static_cast<double>(n.distance_sq)));
         else
           ++without_other;
@@ -311,19 +299,12 @@ std::vector<DetectedChange> measureChanges(const std::vector<ChangedVoxel>& voxe
     // within reach of much of it: its displacement is its thickness, the smallest side of its
     // box.
     if (4 * without_other > own.size() && own.size() >= 8) {
-      std::vector<Eigen::Vector3d> own_points;
-      for (const SurfaceSample& s : own)
-        own_points.push_back(s.p_world);
-      displacement.assign(1, pcaBox(own_points).extent.minCoeff());
+      displacement.assign(1, pcaBox(own).extent.minCoeff());
     }
     if (displacement.empty()) continue;
 
-    std::vector<Eigen::Vector3d> points;
-    points.reserve(cur.size() + ref.size());
-    for (const SurfaceSample& s : cur)
-      points.push_back(s.p_world);
-    for (const SurfaceSample& s : ref)
-      points.push_back(s.p_world);
+    std::vector<Eigen::Vector3d> points = cur;
+    points.insert(points.end(), ref.begin(), ref.end());
     DetectedChange c;
     c.kind = kind;
     c.box = pcaBox(points);

@@ -7,8 +7,8 @@
 // is thresholded at the detection limit, cleaned by a morphological opening and closing, and the
 // changed voxels are connected in 3D across slices. Clusters closer than `merge_gap_m` merge.
 // The changed surface points of both volumes give each change its PCA box; the displacement is
-// the reference's signed distance at the current surface points, followed along the normal
-// beyond the truncation band.
+// measured from the wall on the free-space side of the change (a gain: the current wall; a loss:
+// the reference wall) to the nearest wall of the other campaign (docs/change-detection.md).
 
 #include <optional>
 
@@ -37,7 +37,7 @@ struct ChangeConfig {
   double smoothing_m = 0.1;
   int opening_px = 1;               // radius of the morphological opening per slice (0: none)
   int closing_px = 1;               // radius of the closing after it (0: none)
-  double max_displacement_m = 0.5;  // how far the displacement is followed along the normal
+  double max_displacement_m = 0.5;  // how far the other campaign's wall is searched for
   // A voxel is compared only where the campaign that saw it less often saw it at least this
   // fraction as often as the other (else it counts as seen by one campaign only).
   double min_weight_ratio = 0.6;
