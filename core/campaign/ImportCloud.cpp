@@ -8,10 +8,10 @@
 #include <cstdio>
 #include <optional>
 
+#include "core/geometry/CircleFit.h"
 #include "core/io/PointCloudIO.h"
 #include "core/util/Error.h"
 #include "core/util/FileIO.h"
-#include "core/util/Statistics.h"
 
 namespace sw {
 namespace {
@@ -20,53 +20,6 @@ constexpr std::size_t kMaxSlices = 2'000'000;
 // A principal axis counts as "the shaft" only if the cloud is clearly elongated along it;
 // otherwise (a short piece of a wide shaft) the world vertical is the better guess.
 constexpr double kElongation = 4.0;
-
-struct Circle {
-  Eigen::Vector2d center;
-  double radius = 0;
-};
-
-// Kasa's algebraic fit: x^2 + y^2 + D x + E y + F = 0 by linear least squares.
-std::optional<Circle> fitCircleAlgebraic(const std::vector<Eigen::Vector2d>& pts,
-                                         const std::vector<char>& use) {
-  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d b = Eigen::Vector3d::Zero();
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    if (use[i] == 0) continue;
-    const Eigen::Vector3d row(pts[i].x(), pts[i].y(), 1.0);
-    A += row * row.transpose();
-    b -= row * pts[i].squaredNorm();
-    ++n;
-  }
-  if (n < 3) return std::nullopt;
-  const Eigen::Vector3d x = A.ldlt().solve(b);
-  if (!x.allFinite()) return std::nullopt;
-  Circle c;
-  c.center = -0.5 * x.head<2>();
-  const double r2 = c.center.squaredNorm() - x.z();
-  if (!(r2 > 0)) return std::nullopt;
-  c.radius = std::sqrt(r2);
-  return c;
-}
-
-// Robust circle: refit on the points whose radial residual is within a few MADs, so buntons,
-// pipes and cables inside the shaft do not pull the centre.
-std::optional<Circle> fitCircleRobust(const std::vector<Eigen::Vector2d>& pts) {
-  std::vector<char> use(pts.size(), 1);
-  std::optional<Circle> c = fitCircleAlgebraic(pts, use);
-  std::vector<double> residual(pts.size());
-  for (int iteration = 0; iteration < 4 && c; ++iteration) {
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      residual[i] = std::abs((pts[i] - c->center).norm() - c->radius);
-    const double mad = median(residual);
-    const double limit = std::max(3.0 * 1.4826 * mad, 0.01);  // metres
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      use[i] = residual[i] <= limit ? 1 : 0;
-    c = fitCircleAlgebraic(pts, use);
-  }
-  return c;
-}
 
 Eigen::Vector3d overallAxisDown(const PointCloud& cloud) {
   // PCA on a subsample; enough for a direction.
@@ -162,10 +115,10 @@ ImportCloudResult sliceCloud(const PointCloud& cloud, const ImportCloudConfig& c
         const Eigen::Vector3d p = R_axis.transpose() * cloud.points[order[j]].cast<double>();
         pts.emplace_back(p.x(), p.y());
       }
-      if (const auto c = fitCircleRobust(pts)) {
+      if (const auto c = fitCircleRobust(pts, 4)) {
         const double s_mid = s_min + (static_cast<double>(k) + 0.5) * config.slice_height_m;
         // Axis point: the circle centre in the slice plane, at mid-slice along the axis.
-        centre[k] = R_axis * Eigen::Vector3d(c->center.x(), c->center.y(), 0.0) + down * s_mid;
+        centre[k] = R_axis * Eigen::Vector3d(c->centre.x(), c->centre.y(), 0.0) + down * s_mid;
         radius[k] = c->radius;
       }
     }

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/geometry/CircleFit.h"
 #include "core/util/Statistics.h"
 
 namespace sw {
@@ -23,56 +24,6 @@ constexpr std::size_t kMaxPointsPerBin = 4000;
 constexpr double kCircleSpread = 0.04;
 // Running median over this many bins: one bin pulled by an installation cannot bend the axis.
 constexpr int kMedianWindow = 5;
-
-struct Circle {
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-  double radius = 0;
-};
-
-// Kasa's algebraic fit, x^2 + y^2 + D x + E y + F = 0 by linear least squares, on the points
-// marked in `use`.
-std::optional<Circle> fitCircleAlgebraic(const std::vector<Eigen::Vector2d>& pts,
-                                         const std::vector<char>& use) {
-  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();  // the normal equations normal * x = rhs
-  Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    if (use[i] == 0) continue;
-    const Eigen::Vector3d row(pts[i].x(), pts[i].y(), 1.0);
-    normal += row * row.transpose();
-    rhs -= row * pts[i].squaredNorm();
-    ++n;
-  }
-  if (n < 3) return std::nullopt;
-  const Eigen::Vector3d x = normal.ldlt().solve(rhs);
-  if (!x.allFinite()) return std::nullopt;
-  Circle c;
-  c.centre = -0.5 * x.head<2>();
-  const double r2 = c.centre.squaredNorm() - x.z();
-  if (!(r2 > 0)) return std::nullopt;
-  c.radius = std::sqrt(r2);
-  return c;
-}
-
-// Refits on the points within three robust sigmas of the circle, so that buntons, pipes and
-// cables inside the shaft do not pull the centre. `spread` receives the final robust sigma of
-// the radial residual over the inliers (metres).
-std::optional<Circle> fitCircleRobust(const std::vector<Eigen::Vector2d>& pts, double* spread) {
-  std::vector<char> use(pts.size(), 1);
-  std::optional<Circle> c = fitCircleAlgebraic(pts, use);
-  std::vector<double> residual(pts.size());
-  for (int iteration = 0; iteration < 5 && c; ++iteration) {
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      residual[i] = std::abs((pts[i] - c->centre).norm() - c->radius);
-    const double sigma = 1.4826 * median(residual);
-    *spread = sigma;
-    const double limit = std::max(3.0 * sigma, 0.01);
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      use[i] = residual[i] <= limit ? 1 : 0;
-    c = fitCircleAlgebraic(pts, use);
-  }
-  return c;
-}
 
 double percentile(std::vector<double> v, double q) {
   const auto k = static_cast<std::ptrdiff_t>(std::llround(q * static_cast<double>(v.size() - 1)));
@@ -102,7 +53,7 @@ ShaftAxis::Sample fitBin(const std::vector<Eigen::Vector2d>& pts, double z,
   s.points = pts.size();
   if (pts.size() < std::max<std::size_t>(min_points, 3)) return s;
   double spread = 0;
-  const std::optional<Circle> circle = fitCircleRobust(pts, &spread);
+  const std::optional<Circle2> circle = fitCircleRobust(pts, 5, &spread);
   if (circle && spread < kCircleSpread * circle->radius) {
     s.centre = circle->centre;
     s.fit = ShaftAxis::Fit::Circle;
