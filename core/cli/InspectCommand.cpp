@@ -308,7 +308,7 @@ int runInspect(const std::vector<std::string>& args, Progress& progress) {
                  fused.seconds);
   });
 
-  const bool compared = runStep(dir, "changes", fp_changes, [&] {
+  runStep(dir, "changes", fp_changes, [&] {
     if (!model) model = loadVolume(reference_volume, progress).volume;
     const TsdVolume aligned = loadVolume(current_volume, progress).volume;
     const ShaftAxis axis = estimateShaftAxis(*model, {}, progress);
@@ -355,7 +355,6 @@ int runInspect(const std::vector<std::string>& args, Progress& progress) {
     writeTextAtomically(out / "summary.txt", summaryText(set, summary, displayName(reference_path),
                                                          displayName(current_path)));
   });
-  (void)compared;
   std::fputs(readTextFile(out / "summary.txt").c_str(), stdout);
   std::printf("\nwrote %s\n", (out / "changes.json").string().c_str());
   return 0;
