@@ -1,7 +1,7 @@
 #pragma once
-// Internal to DevelopedView.cpp and CrossSection.cpp (not a public API): the annotation style of
-// the slice pictures (core/tsd/SliceRender.cpp) — fonts, margins, scale bar, north arrow — so
-// that every picture of a report reads the same, and the colours of the two change kinds.
+// Internal to DevelopedView.cpp and CrossSection.cpp (not a public API): what the change pictures
+// draw beyond the shared annotation style (core/tsd/Annotation.h): the colours of the two change
+// kinds, haloed labels, legend swatches and the PNG output.
 
 #include <array>
 #include <cstdint>
@@ -12,13 +12,9 @@
 #include <vector>
 
 #include "core/change/Changes.h"
+#include "core/tsd/Annotation.h"
 
 namespace sw::draw {
-
-const cv::Scalar kPaper(255, 255, 255);  // BGR
-const cv::Scalar kInk(40, 40, 40);
-const cv::Scalar kInkLight(110, 110, 110);
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;  // as in the slice pictures
 
 // Outline colours of the change kinds (RGB), shared by the developed view and the
 // cross-sections. Neither occurs in the red-white-blue displacement scale.
@@ -32,33 +28,15 @@ inline cv::Scalar kindColour(ChangeKind kind) {
   return bgr(kind == ChangeKind::Gain ? kGainOutlineRgb : kLossOutlineRgb);
 }
 
-// Sizes of the annotation in proportion to one unit, so that large images keep legible text.
-struct Style {
-  double u = 1;
-  int px(double v) const;
-  double font(double v) const { return v * u; }
-  int thin() const { return px(1); }
-};
-
-cv::Size textSize(const std::string& s, double scale, int thickness);
-// Text with its top-left corner at `top_left` (cv::putText takes the baseline's left end).
-void text(cv::Mat& img, const std::string& s, cv::Point top_left, double scale, int thickness,
-          const cv::Scalar& colour);
 // The same on a white halo, for labels drawn over data.
 void haloText(cv::Mat& img, const std::string& s, cv::Point top_left, double scale, int thickness,
               const cv::Scalar& colour);
 
 // printf into a std::string.
 std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
-std::string metres(double length_m);  // "1.5 m"
 
-// A map-style bar of `length_px`, half black half white, its length written above it.
-void drawScaleBar(cv::Mat& img, int length_px, const std::string& label, cv::Point top_left,
-                  const Style& st, double label_scale);
 // Height of drawScaleBar's drawing.
 int scaleBarHeight(const Style& st, double label_scale);
-// "N" over an upward arrow of `height` pixels.
-void drawNorthArrow(cv::Mat& img, cv::Point top_centre, int height, const Style& st);
 int northArrowWidth(const Style& st);
 
 // A swatch with a label to its right; returns the width used.

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/tsd/Annotation.h"
 #include "core/tsd/Slice.h"
 #include "core/util/FileIO.h"
 
@@ -27,10 +28,13 @@ using Rgb = std::array<std::uint8_t, 3>;
 constexpr std::array<float, 3> kRockNear = {255, 72, 52}, kRockFar = {112, 14, 12};
 constexpr std::array<float, 3> kFreeNear = {52, 118, 255}, kFreeFar = {14, 32, 112};
 
-const cv::Scalar kPaper(255, 255, 255);  // BGR
-const cv::Scalar kInk(40, 40, 40);
-const cv::Scalar kInkLight(110, 110, 110);
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+using draw::kInk;
+using draw::kInkLight;
+using draw::kPaper;
+using draw::metres;
+using draw::Style;
+using draw::text;
+using draw::textSize;
 
 cv::Vec3b bgr(const Rgb& c) {
   return {c[2], c[1], c[0]};
@@ -39,35 +43,6 @@ cv::Vec3b bgr(const Rgb& c) {
 std::string twoDecimals(double value) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.2f", value);
-  return buf;
-}
-
-// Sizes of the annotation, all in proportion to one unit so that large images keep legible text.
-struct Style {
-  double u = 1;
-  int px(double v) const { return std::max(1, static_cast<int>(std::lround(v * u))); }
-  double font(double v) const { return v * u; }
-  int thin() const { return px(1); }
-};
-
-cv::Size textSize(const std::string& s, double scale, int thickness, int* baseline = nullptr) {
-  int b = 0;
-  const cv::Size size = cv::getTextSize(s, kFont, scale, thickness, &b);
-  if (baseline != nullptr) *baseline = b;
-  return size;
-}
-
-// Text with its top-left corner at `top_left` (cv::putText takes the baseline's left end).
-void text(cv::Mat& img, const std::string& s, cv::Point top_left, double scale, int thickness,
-          const cv::Scalar& color) {
-  const cv::Size size = textSize(s, scale, thickness);
-  cv::putText(img, s, top_left + cv::Point(0, size.height), kFont, scale, color, thickness,
-              cv::LINE_AA);
-}
-
-std::string metres(double length_m) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g m", length_m);
   return buf;
 }
 
@@ -160,27 +135,8 @@ void drawLegend(cv::Mat& img, const Legend& l, cv::Point top_left, const Style& 
        label_scale, t, kInk);
 }
 
-// A map-style bar of `length_px` with its length written above, top-left at `top_left`.
-void drawScaleBar(cv::Mat& img, int length_px, const std::string& label, cv::Point top_left,
-                  const Style& st, double label_scale) {
-  const int t = st.thin();
-  const cv::Size ls = textSize(label, label_scale, t);
-  text(img, label, {top_left.x + (length_px - ls.width) / 2, top_left.y}, label_scale, t, kInk);
-  const cv::Rect bar(top_left.x, top_left.y + ls.height + st.px(8), length_px, st.px(7));
-  // Two halves, black and white, as on a survey plan.
-  img(cv::Rect(bar.x, bar.y, bar.width / 2, bar.height)).setTo(kInk);
-  cv::rectangle(img, bar, kInk, t);
-}
-
-void drawNorthArrow(cv::Mat& img, cv::Point top_centre, int height, const Style& st) {
-  const double scale = st.font(0.6);
-  const int thick = st.px(2);
-  const cv::Size ns = textSize("N", scale, thick);
-  text(img, "N", {top_centre.x - ns.width / 2, top_centre.y}, scale, thick, kInk);
-  const int y0 = top_centre.y + ns.height + st.px(6);
-  cv::arrowedLine(img, {top_centre.x, y0 + height}, {top_centre.x, y0}, kInk, thick, cv::LINE_AA, 0,
-                  0.35);
-}
+using draw::drawNorthArrow;
+using draw::drawScaleBar;
 
 cv::Mat annotate(const cv::Mat& data, const SliceImage& slice, int scale, cv::Rect* data_rect) {
   Style st;
