@@ -23,6 +23,18 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(TIFF REQUIRED)
 find_package(Threads REQUIRED)
 
+if(SHAFTWATCH_BUILD_GUI)
+  # Found here, not in ui/, so that the imported targets (and the ones Qt's resource and
+  # translation objects refer to) are visible to app/ and tests/ as well.
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL Concurrent LinguistTools Test)
+  find_package(MPI REQUIRED COMPONENTS C)  # before VTK (TOOLCHAIN.md item 3)
+  find_package(VTK 9.1 REQUIRED COMPONENTS
+    CommonCore CommonDataModel CommonTransforms CommonColor
+    FiltersCore FiltersSources FiltersGeneral FiltersModeling
+    InteractionStyle RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType
+    RenderingLOD)
+endif()
+
 add_subdirectory(core)
 if(SHAFTWATCH_BUILD_GUI)
   add_subdirectory(ui)

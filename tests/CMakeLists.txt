@@ -51,15 +51,22 @@ add_dependencies(shaftwatch_cli_tests shaftwatch)
 shaftwatch_set_warnings(shaftwatch_cli_tests)
 gtest_discover_tests(shaftwatch_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
-# Widget tests (QtTest), run under xvfb-run by scripts/test.
+# Widget tests (QtTest), one executable per tests/ui/test_<topic>.cpp, run under xvfb-run by
+# scripts/test (the 3D view needs an X display, TOOLCHAIN.md item 6).
 if(SHAFTWATCH_BUILD_GUI)
-  find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
-  add_executable(shaftwatch_ui_tests ui/test_mainwindow.cpp support/TestSupport.cpp)
-  set_target_properties(shaftwatch_ui_tests PROPERTIES AUTOMOC ON)
-  target_include_directories(shaftwatch_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(shaftwatch_ui_tests PRIVATE shaftwatch_ui Qt6::Test)
-  target_compile_definitions(shaftwatch_ui_tests PRIVATE
-    SHAFTWATCH_REAL_DATA="${SHAFTWATCH_REAL_DATA}")
-  add_test(NAME ui.MainWindow COMMAND shaftwatch_ui_tests)
-  set_tests_properties(ui.MainWindow PROPERTIES LABELS ui)
+  file(GLOB ui_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/test_*.cpp)
+  foreach(source IN LISTS ui_test_sources)
+    get_filename_component(topic ${source} NAME_WE)
+    string(REPLACE "test_" "" topic ${topic})
+    set(target shaftwatch_ui_test_${topic})
+    add_executable(${target} ${source} support/TestSupport.cpp)
+    set_target_properties(${target} PROPERTIES AUTOMOC ON)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${target} PRIVATE shaftwatch_ui Qt6::Test)
+    target_compile_definitions(${target} PRIVATE SHAFTWATCH_REAL_DATA="${SHAFTWATCH_REAL_DATA}"
+                               SHAFTWATCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    shaftwatch_set_warnings(${target})
+    add_test(NAME ui.${topic} COMMAND ${target})
+    set_tests_properties(ui.${topic} PROPERTIES LABELS ui TIMEOUT 600)
+  endforeach()
 endif()

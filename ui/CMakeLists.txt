@@ -1,10 +1,19 @@
-# shaftwatch_ui: the Qt6 widgets. VTK joins when the 3D view arrives (issue 6), hosted in a
-# widget of our own, never through VTK's Qt5-built GUISupportQt (TOOLCHAIN.md item 1).
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets)
+# shaftwatch_ui: the Qt6 widgets and the VTK 3D view. VTK is hosted in a window of our own,
+# never through VTK's Qt5-built GUISupportQt (TOOLCHAIN.md item 1); MPI's C bindings must be found
+# before VTK (item 3). Sources live in topic folders (view3d/, slice/, changes/, jobs/, ...).
+# Qt6, MPI and VTK are found in the top-level CMakeLists.txt.
 set(CMAKE_AUTOMOC ON)
 
-file(GLOB ui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+file(GLOB_RECURSE ui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_library(shaftwatch_ui STATIC ${ui_sources})
-target_link_libraries(shaftwatch_ui PUBLIC shaftwatch_core Qt6::Widgets)
+target_link_libraries(shaftwatch_ui PUBLIC shaftwatch_core Qt6::Widgets Qt6::OpenGL Qt6::Concurrent
+                      ${VTK_LIBRARIES})
 target_compile_definitions(shaftwatch_ui PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)
+vtk_module_autoinit(TARGETS shaftwatch_ui MODULES ${VTK_LIBRARIES})
 shaftwatch_set_warnings(shaftwatch_ui)
+
+# English and German (translations/*.ts), compiled by lrelease and embedded under :/i18n.
+file(GLOB ts_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/translations/shaftwatch_*.ts)
+qt_add_translations(shaftwatch_ui TS_FILES ${ts_files} RESOURCE_PREFIX /i18n
+                    LUPDATE_OPTIONS -no-obsolete)
