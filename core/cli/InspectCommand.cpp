@@ -1,220 +1,19 @@
 // shaftwatch inspect REFERENCE CURRENT --out DIR [change options] [--voxel M] [--projection NAME]
 //
-// The whole job in four steps, each resumable: fuse the reference (DIR/volumes/reference.swvol),
-// align the current against it (DIR/aligned/), fuse the aligned current on the reference's
-// lattice (DIR/volumes/current.swvol), and compare (DIR/changes.json, DIR/images/,
-// DIR/summary.txt). DIR/inspect.json records every finished step with a fingerprint of its
-// inputs and parameters; a step whose record matches and whose outputs exist is not redone. A
-// step writes its outputs atomically and its record last, and removes the outputs of every later
-// step before it starts, so a killed run never leaves a changes.json that belongs to other
-// inputs.
-#include <cinttypes>
+// The command line of the inspection pipeline (core/pipeline/Inspection.h): parses the options,
+// runs the steps that are not up to date, prints what each step did on stderr and the summary
+// on stdout.
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
-#include <nlohmann/json.hpp>
 #include <string>
-#include <system_error>
 
-#include "core/align/AlignmentFile.h"
-#include "core/align/CampaignAlignment.h"
-#include "core/campaign/Campaign.h"
-#include "core/change/ChangeDetection.h"
-#include "core/change/ChangesFile.h"
-#include "core/change/CrossSection.h"
-#include "core/change/DevelopedView.h"
-#include "core/change/ShaftAxis.h"
 #include "core/cli/Args.h"
 #include "core/cli/ChangeOptions.h"
 #include "core/cli/Commands.h"
 #include "core/cli/CommonOptions.h"
-#include "core/tsd/Fusion.h"
-#include "core/tsd/Slice.h"
-#include "core/tsd/VolumeFile.h"
-#include "core/util/Checksum.h"
-#include "core/util/Error.h"
-#include "core/util/FileIO.h"
+#include "core/pipeline/Inspection.h"
+#include "core/util/Log.h"
 
 namespace sw::cli {
-namespace {
-
-namespace fs = std::filesystem;
-using nlohmann::json;
-
-constexpr const char* kMarker = "inspect.json";
-constexpr const char* kSteps[] = {"reference", "align", "current", "changes"};
-
-std::string readTextFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(displayName(path), "cannot be read");
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-std::string hex(std::uint32_t a, std::uint32_t b) {
-  char buf[24];
-  std::snprintf(buf, sizeof buf, "%08" PRIx32 "%08" PRIx32, a, b);
-  return buf;
-}
-
-// A fingerprint of text: two CRC-32C of it (forwards, and seeded differently), which is plenty
-// to notice that an input or a parameter changed (this is no protection against tampering).
-std::string fingerprint(const std::string& text) {
-  const auto bytes = std::as_bytes(std::span(text.data(), text.size()));
-  return hex(crc32c(bytes), crc32c(bytes, 0x9E3779B9u));
-}
-
-// What identifies a campaign's content without reading gigabytes of frames: its campaign.json
-// and the size and modification time of every frame file.
-std::string campaignIdentity(const fs::path& path, const Campaign& campaign) {
-  std::string id = displayName(path) + "\n";
-  const fs::path manifest = fs::is_directory(path) ? path / "campaign.json" : path;
-  std::error_code ec;
-  id += std::to_string(fs::file_size(manifest, ec)) + " ";
-  id += std::to_string(fs::last_write_time(manifest, ec).time_since_epoch().count()) + "\n";
-  for (std::size_t i = 0; i < campaign.frames.size(); ++i) {
-    const fs::path frame = campaign.framePath(i);
-    id += campaign.frames[i].file + " " + std::to_string(fs::file_size(frame, ec)) + " " +
-          std::to_string(fs::last_write_time(frame, ec).time_since_epoch().count()) + "\n";
-  }
-  return id;
-}
-
-// The detection parameters exactly as changes.json writes them.
-std::string changeParameterText(const ChangeConfig& change) {
-  ChangeSet empty;
-  empty.limit.registration_source = "given";
-  return changesToJson(empty, change, ChangesSources{})["parameters"].dump();
-}
-
-class InspectDirectory {
- public:
-  explicit InspectDirectory(fs::path dir) : dir_(std::move(dir)) {
-    std::error_code ec;
-    if (fs::exists(dir_ / kMarker)) {
-      try {
-        record_ = json::parse(readTextFile(dir_ / kMarker));
-      } catch (const std::exception&) {
-        record_ = json::object();  // damaged: every step is redone
-      }
-      if (!record_.is_object() || record_.value("format", "") != "shaftwatch-inspect")
-        record_ = json::object();
-    } else if (fs::exists(dir_) && !fs::is_empty(dir_, ec)) {
-      throw UsageError("--out " + dir_.string() +
-                       " exists and is not an inspect output (no inspect.json); choose a new "
-                       "directory");
-    }
-    fs::create_directories(dir_);
-    if (!record_.contains("steps")) record_["steps"] = json::object();
-    record_["format"] = "shaftwatch-inspect";
-    record_["version"] = 1;
-  }
-
-  const fs::path& dir() const { return dir_; }
-
-  bool done(const char* step, const std::string& fp) const {
-    const json& steps = record_["steps"];
-    return steps.contains(step) && steps[step].is_object() &&
-           steps[step].value("fingerprint", "") == fp;
-  }
-  // Forgets `step` and every later one and removes their outputs.
-  void invalidateFrom(const char* step) {
-    bool later = false;
-    for (const char* s : kSteps) {
-      later = later || std::string(s) == step;
-      if (!later) continue;
-      record_["steps"].erase(s);
-      for (const fs::path& p : outputsOf(s)) {
-        std::error_code ec;
-        fs::remove_all(p, ec);
-      }
-    }
-    save();
-  }
-  void finish(const char* step, const std::string& fp) {
-    record_["steps"][step] = {{"fingerprint", fp}};
-    save();
-  }
-
-  std::vector<fs::path> outputsOf(const std::string& step) const {
-    if (step == "reference") return {dir_ / "volumes" / "reference.swvol"};
-    if (step == "align") return {dir_ / "aligned"};
-    if (step == "current") return {dir_ / "volumes" / "current.swvol"};
-    return {dir_ / "changes.json", dir_ / "images", dir_ / "summary.txt"};
-  }
-  bool outputsExist(const std::string& step) const {
-    for (const fs::path& p : outputsOf(step))
-      if (!fs::exists(p)) return false;
-    return true;
-  }
-
- private:
-  void save() const { writeTextAtomically(dir_ / kMarker, record_.dump(1) + "\n"); }
-
-  fs::path dir_;
-  json record_ = json::object();
-};
-
-// Runs `step` unless it is recorded with this fingerprint; returns whether it ran.
-template <class Run>
-bool runStep(InspectDirectory& dir, const char* step, const std::string& fp, Run&& run) {
-  if (dir.done(step, fp) && dir.outputsExist(step)) {
-    std::fprintf(stderr, "shaftwatch inspect: %s: up to date, kept\n", step);
-    return false;
-  }
-  dir.invalidateFrom(step);
-  run();
-  dir.finish(step, fp);
-  return true;
-}
-
-std::string summaryText(const ChangeSet& set, const AlignmentSummary* alignment,
-                        const std::string& reference, const std::string& current) {
-  std::string out;
-  char line[512];
-  std::snprintf(line, sizeof line, "ShaftWatch %s inspection\nreference: %s\ncurrent:   %s\n\n",
-                SHAFTWATCH_VERSION, reference.c_str(), current.c_str());
-  out += line;
-  if (alignment != nullptr) {
-    std::snprintf(line, sizeof line,
-                  "alignment: %zu frames, drift corrected up to %.3f m / %.2f deg; median "
-                  "residual %.1f mm; %zu frames flagged degenerate\n",
-                  alignment->frames, alignment->max_correction_m, alignment->max_correction_deg,
-                  alignment->median_rms_m * 1e3, alignment->degenerate);
-    out += line;
-  }
-  const DetectionLimit& l = set.limit;
-  std::snprintf(line, sizeof line,
-                "detection limit: %.1f mm (%s; surface noise %.1f mm, registration %.1f mm %s)\n"
-                "wall compared: %.0f m2; seen by the reference only: %.0f m2, by the current "
-                "only: %.0f m2\n\n",
-                l.threshold_m * 1e3, l.fixed ? "fixed threshold" : "LoD95", l.surface_noise_m * 1e3,
-                l.registration_m * 1e3, l.registration_source.c_str(), set.coverage.compared_m2,
-                set.coverage.reference_only_m2, set.coverage.current_only_m2);
-  out += line;
-  std::snprintf(line, sizeof line, "%zu change%s found\n", set.changes.size(),
-                set.changes.size() == 1 ? "" : "s");
-  out += line;
-  if (!set.changes.empty())
-    out += "  id  kind  depth (m)  bearing (deg)  area (m2)  max (mm)  mean (mm)  score\n";
-  for (const DetectedChange& c : set.changes) {
-    std::snprintf(line, sizeof line, "  %2d  %-4s  %9.2f  %13.1f  %9.3f  %8.1f  %9.1f  %5.2f\n",
-                  c.id, toString(c.kind), c.depth_m, c.bearing_deg, c.area_m2,
-                  c.max_displacement_m * 1e3, c.mean_displacement_m * 1e3, c.score);
-    out += line;
-  }
-  if (!set.uncovered.empty()) {
-    out += "\nareas seen by one campaign only (not compared):\n";
-    for (const UncoveredArea& u : set.uncovered) {
-      std::snprintf(line, sizeof line, "  %-9s  depth %.2f .. %.2f m, %.2f m2\n", u.seen_by.c_str(),
-                    -u.z_max, -u.z_min, u.area_m2);
-      out += line;
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 int runInspect(const std::vector<std::string>& args, Progress& progress) {
   std::vector<OptionSpec> options = {
@@ -223,140 +22,27 @@ int runInspect(const std::vector<std::string>& args, Progress& progress) {
       {"--projection", "NAME", "points campaigns: cube-map (default) or cylindrical"}};
   appendChangeOptions(options);
   const Args a(args, options, 2, 2);
-  const fs::path out = a.required("--out");
-  const fs::path reference_path = a.positional()[0];
-  const fs::path current_path = a.positional()[1];
-  const ChangeConfig change = changeConfigFrom(a);
+  InspectionConfig config;
+  config.out_dir = a.required("--out");
+  config.reference = a.positional()[0];
+  config.current = a.positional()[1];
+  config.change = changeConfigFrom(a);
+  config.align.fuse.projection = projectionOption(a);
+  config.align.fuse.volume = voxelOption(a);
 
-  AlignConfig align;
-  align.fuse.projection = projectionOption(a);
-  align.fuse.volume = voxelOption(a);
-  const VolumeConfig& v = align.fuse.volume;
-
-  // Both campaigns are read first: a bad one is reported before minutes of fusion.
-  const Campaign reference = loadCampaign(reference_path);
-  const Campaign current = loadCampaign(current_path);
-  for (const auto& [campaign, path] :
-       {std::pair{&reference, &reference_path}, std::pair{&current, &current_path}})
-    if (campaign->frames.empty())
-      throw InputError(displayName(*path), InputLocation::atKey("frames"),
-                       "the campaign has no frames");
-
-  InspectDirectory dir(out);
-  const fs::path reference_volume = out / "volumes" / "reference.swvol";
-  const fs::path current_volume = out / "volumes" / "current.swvol";
-  const fs::path aligned_dir = out / "aligned";
-
-  char params[256];
-  std::snprintf(params, sizeof params, "voxel %.17g truncation %.17g free %.17g projection %s",
-                v.voxel_size_m, v.truncation_m, v.free_space_m, toString(align.fuse.projection));
-  const std::string fp_reference = fingerprint(std::string("reference\n") + params + "\n" +
-                                               campaignIdentity(reference_path, reference));
-  const std::string fp_align =
-      fingerprint("align " + fp_reference + "\n" + campaignIdentity(current_path, current) +
-                  (align.frame.hold_tilt ? "hold tilt\n" : "free tilt\n"));
-  const std::string fp_current = fingerprint("current " + fp_align);
-  const std::string fp_changes =
-      fingerprint("changes " + fp_current + "\n" + changeParameterText(change));
-
-  runStep(dir, "reference", fp_reference, [&] {
-    fs::create_directories(out / "volumes");
-    const FuseResult fused = fuseCampaign(reference, align.fuse, progress);
-    VolumeInfo info;
-    info.source = displayName(reference_path);
-    saveVolume(reference_volume, fused.volume, info, progress);
-    std::fprintf(stderr, "shaftwatch inspect: fused the reference (%zu frames) in %.1f s\n",
-                 fused.frames, fused.seconds);
+  // The steps' messages are part of this command's output (the default sink shows warnings
+  // only).
+  setLogSink([](LogLevel level, std::string_view message) {
+    if (level == LogLevel::Debug) return;
+    const char* prefix = level == LogLevel::Error     ? "error: "
+                         : level == LogLevel::Warning ? "warning: "
+                                                      : "";
+    std::fprintf(stderr, "shaftwatch inspect: %s%.*s\n", prefix, static_cast<int>(message.size()),
+                 message.data());
   });
-
-  std::optional<AlignmentSummary> alignment;
-  std::optional<TsdVolume> model;
-  runStep(dir, "align", fp_align, [&] {
-    model = loadVolume(reference_volume, progress).volume;
-    align.fuse.volume = model->config();
-    align.fuse.origin = model->origin();
-    AlignResult r = alignCampaign(*model, current, align, progress);
-    if (r.summary.without_overlap == r.summary.frames)
-      throw std::runtime_error("no frame of " + displayName(current_path) + " overlaps " +
-                               displayName(reference_path) +
-                               ": are they the same shaft, in the same world coordinates?");
-    StagedDirectory staged(aligned_dir, "alignment.json", "an alignment output");
-    r.aligned = campaignReferencedFrom(r.aligned, aligned_dir);
-    saveCampaign(r.aligned, staged.path());
-    AlignmentSources sources{displayName(reference_path), displayName(current_path),
-                             std::string("shaftwatch ") + SHAFTWATCH_VERSION + " inspect"};
-    writeTextAtomically(staged.path() / "alignment.json",
-                        alignmentToJson(r, align, sources).dump(1) + "\n");
-    staged.commit();
-    alignment = r.summary;
-    std::fprintf(stderr,
-                 "shaftwatch inspect: aligned %zu frames in %.1f s (largest correction %.3f m)\n",
-                 r.summary.frames, r.summary.seconds, r.summary.max_correction_m);
-  });
-
-  runStep(dir, "current", fp_current, [&] {
-    if (!model) model = loadVolume(reference_volume, progress).volume;
-    const Campaign aligned = loadCampaign(aligned_dir);
-    FuseConfig fuse = align.fuse;
-    fuse.volume = model->config();
-    fuse.origin = model->origin();
-    const FuseResult fused = fuseCampaign(aligned, fuse, progress);
-    VolumeInfo info;
-    info.source = "aligned " + displayName(current_path);
-    saveVolume(current_volume, fused.volume, info, progress);
-    std::fprintf(stderr, "shaftwatch inspect: fused the aligned current in %.1f s\n",
-                 fused.seconds);
-  });
-
-  runStep(dir, "changes", fp_changes, [&] {
-    if (!model) model = loadVolume(reference_volume, progress).volume;
-    const TsdVolume aligned = loadVolume(current_volume, progress).volume;
-    const ShaftAxis axis = estimateShaftAxis(*model, {}, progress);
-    const ChangeSet set = detectChanges(*model, aligned, &axis, change, progress);
-
-    // Images first, then changes.json and the summary: the files a reader looks for last.
-    const fs::path images = out / "images";
-    fs::remove_all(images);
-    fs::create_directories(images);
-    // The developed view of the whole wall, and per change the reference and current slices
-    // and the cross-section with both outlines.
-    const DisplacementGrid grid = sampleDisplacement(*model, aligned, axis, {}, progress);
-    writeDevelopedViewPng(images / "developed-view.png", grid, set, axis);
-    for (const DetectedChange& c : set.changes) {
-      progress.checkCancel();
-      const double z = c.box.center.z();
-      char name[64];
-      for (const auto& [volume, which] :
-           {std::pair<const TsdVolume*, const char*>{&*model, "reference"},
-            std::pair<const TsdVolume*, const char*>{&aligned, "current"}}) {
-        const SliceImage slice = extractSlice(*volume, z);
-        if (slice.empty()) continue;
-        std::snprintf(name, sizeof name, "change-%03d-%s.png", c.id, which);
-        writeSlicePng(images / name, slice);
-      }
-      std::snprintf(name, sizeof name, "change-%03d-section.png", c.id);
-      try {
-        writeCrossSectionPng(images / name, *model, aligned, axis, c);
-      } catch (const std::invalid_argument& e) {
-        // A change at the very end of a volume may have no outline of one campaign there.
-        std::fprintf(stderr, "shaftwatch inspect: no cross-section for change %d: %s\n", c.id,
-                     e.what());
-      }
-    }
-    ChangesSources sources;
-    sources.reference = displayName(reference_path);
-    sources.current = displayName(current_path);
-    sources.created_by = std::string("shaftwatch ") + SHAFTWATCH_VERSION + " inspect";
-    sources.extra_parameters["voxel_size_m"] = model->config().voxel_size_m;
-    sources.extra_parameters["truncation_m"] = model->config().truncation_m;
-    sources.extra_parameters["free_space_m"] = model->config().free_space_m;
-    saveChanges(out / "changes.json", changesToJson(set, change, sources));
-    const AlignmentSummary* summary = alignment ? &*alignment : nullptr;
-    writeTextAtomically(out / "summary.txt", summaryText(set, summary, displayName(reference_path),
-                                                         displayName(current_path)));
-  });
-  std::fputs(readTextFile(out / "summary.txt").c_str(), stdout);
-  std::printf("\nwrote %s\n", (out / "changes.json").string().c_str());
+  const InspectionResult result = runInspection(config, progress);
+  std::fputs(result.summary.c_str(), stdout);
+  std::printf("\nwrote %s\n", result.paths.changes.string().c_str());
   return 0;
 }
 
