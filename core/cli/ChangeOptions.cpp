@@ -8,6 +8,7 @@ void appendChangeOptions(std::vector<OptionSpec>& options) {
   options.push_back({"--registration", "M",
                      "registration error for the level of detection, metres (default: measured)"});
   options.push_back({"--min-area", "M2", "smallest change reported, square metres (0.02)"});
+  options.push_back({"--merge-gap", "M", "changes closer than this merge into one, metres (0.2)"});
 }
 
 ChangeConfig changeConfigFrom(const Args& a) {
@@ -15,6 +16,7 @@ ChangeConfig changeConfigFrom(const Args& a) {
   if (a.value("--threshold")) c.threshold_m = a.number("--threshold", 0, 1e-4, 1.0);
   if (a.value("--registration")) c.registration_m = a.number("--registration", 0, 0.0, 1.0);
   c.min_area_m2 = a.number("--min-area", c.min_area_m2, 0.0, 100.0);
+  c.merge_gap_m = a.number("--merge-gap", c.merge_gap_m, 0.0, 5.0);
   return c;
 }
 
