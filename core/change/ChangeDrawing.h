@@ -16,16 +16,11 @@
 
 namespace sw::draw {
 
-// Outline colours of the change kinds (RGB), shared by the developed view and the
-// cross-sections. Neither occurs in the red-white-blue displacement scale.
-inline constexpr std::array<std::uint8_t, 3> kGainOutlineRgb = {170, 0, 170};
-inline constexpr std::array<std::uint8_t, 3> kLossOutlineRgb = {0, 135, 60};
-
 inline cv::Scalar bgr(const std::array<std::uint8_t, 3>& c) {
   return {static_cast<double>(c[2]), static_cast<double>(c[1]), static_cast<double>(c[0])};
 }
 inline cv::Scalar kindColour(ChangeKind kind) {
-  return bgr(kind == ChangeKind::Gain ? kGainOutlineRgb : kLossOutlineRgb);
+  return bgr(kindRgb(kind));
 }
 
 // The same on a white halo, for labels drawn over data.

@@ -4,6 +4,8 @@
 // they cross from core to the UI and the report.
 
 #include <Eigen/Core>
+#include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,15 @@ namespace sw {
 // material removed.
 enum class ChangeKind { Gain, Loss };
 const char* toString(ChangeKind kind);
+
+// The colour of each kind (RGB) in every picture of a change: the developed view, the
+// cross-sections, the slice viewer, the 3D view and the change list. Neither occurs in the
+// red/blue slice colours or the red-white-blue displacement scale.
+inline constexpr std::array<std::uint8_t, 3> kGainRgb = {170, 0, 170};
+inline constexpr std::array<std::uint8_t, 3> kLossRgb = {0, 135, 60};
+constexpr std::array<std::uint8_t, 3> kindRgb(ChangeKind kind) {
+  return kind == ChangeKind::Gain ? kGainRgb : kLossRgb;
+}
 
 // An oriented box in the reference campaign's world: `axes` holds the unit axes as rows, `extent`
 // the full side lengths along them (metres).

@@ -21,9 +21,10 @@ LogSink& sink() {
 
 }  // namespace
 
-void setLogSink(LogSink new_sink) {
+LogSink setLogSink(LogSink new_sink) {
   const std::lock_guard lock(sinkMutex());
-  sink() = std::move(new_sink);
+  std::swap(sink(), new_sink);
+  return new_sink;
 }
 
 void log(LogLevel level, std::string_view message) {

@@ -12,8 +12,10 @@ enum class LogLevel { Debug, Info, Warning, Error };
 
 using LogSink = std::function<void(LogLevel, std::string_view)>;
 
-// Replaces the sink; thread-safe. The default sink writes warnings and errors to stderr.
-void setLogSink(LogSink sink);
+// Replaces the sink and returns the one it replaced (to put back later); thread-safe. Once it
+// returns, no thread is inside the old sink any more. The default sink writes warnings and
+// errors to stderr.
+LogSink setLogSink(LogSink sink);
 void log(LogLevel level, std::string_view message);
 
 inline void logInfo(std::string_view m) {

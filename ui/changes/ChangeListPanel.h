@@ -1,0 +1,128 @@
+#pragma once
+// The change list of the main window: filters above, the sortable table of changes, and below
+// it the decision on the selected change (Confirm with C, Reject with R, a note, who decided
+// and when). Decisions are undoable (undoStack(), for the Edit menu) and saved to the
+// review.json beside the changes.json as they are made (ReviewStore).
+
+#include <QString>
+#include <QWidget>
+
+#include "core/change/Review.h"
+
+class QAction;
+class QComboBox;
+class QDoubleSpinBox;
+class QFrame;
+class QGroupBox;
+class QLabel;
+class QLineEdit;
+class QTableView;
+class QToolButton;
+class QUndoStack;
+class QModelIndex;
+
+namespace sw::ui {
+
+class ChangeFilterModel;
+class ChangeListModel;
+class ReviewStore;
+
+class ChangeListPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit ChangeListPanel(QWidget* parent = nullptr);
+
+  // Loads DIR/changes.json and the decisions of DIR/review.json (ReviewStore::open). What the
+  // inspector should know (earlier decisions that found no change, a review.json made with
+  // other parameters) shows in a banner above the list. Returns false when changes.json cannot
+  // be read; the banner then names the file and the problem, and errorString() holds it.
+  bool openChanges(const QString& changes_json);
+  QString errorString() const { return m_error; }
+  QString bannerText() const;  // "" when the banner is hidden
+
+  // Recorded with every decision ("who"); the login name by default.
+  void setInspector(const QString& name) { m_inspector = name; }
+  QString inspector() const { return m_inspector; }
+
+  int selectedChangeId() const;  // 0 when no change is selected
+
+  ChangeListModel* model() const { return m_model; }
+  ChangeFilterModel* filterModel() const { return m_filter; }
+  ReviewStore* store() const { return m_store; }
+  QTableView* table() const { return m_table; }
+  // The main window adds its undo and redo actions (QUndoStack::createUndoAction) to the Edit
+  // menu; the panel has none of its own, so Ctrl+Z is never ambiguous.
+  QUndoStack* undoStack() const { return m_undo; }
+  // Shortcuts C and R, active while the table or the decision box has the focus (the note field
+  // takes typed letters for itself).
+  QAction* confirmAction() const { return m_confirm; }
+  QAction* rejectAction() const { return m_reject; }
+
+ public slots:
+  // Selects the change (from outside: a click in the 3D view). Filters that hide it are
+  // cleared. Does not emit changeSelected. Returns false when there is no such change.
+  bool selectChange(int change_id);
+  void confirmSelected();
+  void rejectSelected();
+  // Sets the note of the selected change as one undoable edit.
+  void setNoteOfSelected(const QString& note);
+
+ signals:
+  // The inspector selected a change in the list (the main window moves the 3D camera and the
+  // slice viewer to it).
+  void changeSelected(int change_id);
+  // A decision changed: made, edited, undone or redone.
+  void reviewChanged(int change_id);
+
+ protected:
+  void changeEvent(QEvent* event) override;
+
+ private:
+  void buildFilterBar(QWidget* bar);
+  void buildDecisionBox();
+  void retranslate();
+  void applyFilters();
+  void clearFilterControls();
+  void fitColumns();
+  void updateCount();
+  void showBanner(const QString& text, bool error);
+  void onCurrentRowChanged(const QModelIndex& current);
+  void refreshDecisionBox();
+  void decide(ReviewStatus status);
+  void commitNote();
+  void pushReview(int change_id, const ChangeReview& after, const QString& text);
+
+  ChangeListModel* m_model = nullptr;
+  ChangeFilterModel* m_filter = nullptr;
+  ReviewStore* m_store = nullptr;
+  QUndoStack* m_undo = nullptr;
+  QAction* m_confirm = nullptr;
+  QAction* m_reject = nullptr;
+
+  QComboBox* m_kind_combo = nullptr;
+  QComboBox* m_status_combo = nullptr;
+  QDoubleSpinBox* m_score_spin = nullptr;
+  QLineEdit* m_note_filter = nullptr;
+  QLabel* m_count = nullptr;
+  QFrame* m_banner = nullptr;
+  QLabel* m_banner_text = nullptr;
+  QToolButton* m_banner_close = nullptr;
+  QTableView* m_table = nullptr;
+  QGroupBox* m_decision = nullptr;
+  QLabel* m_title = nullptr;
+  QToolButton* m_confirm_button = nullptr;
+  QToolButton* m_reject_button = nullptr;
+  QLabel* m_who = nullptr;
+  QLabel* m_note_label = nullptr;
+  QLineEdit* m_note_edit = nullptr;
+
+  QString m_inspector;
+  QString m_error;
+  int m_current_id = 0;  // the selected change, as last announced
+  int m_editing_id = 0;  // the change the decision box shows
+  QString m_note_shown;  // the note text as put into the note field
+  bool m_selecting_from_outside = false;
+};
+
+}  // namespace sw::ui

@@ -1,0 +1,72 @@
+#pragma once
+// Loads a changes.json into a ChangeListModel together with the decisions of the review.json
+// beside it (core/change/ReviewFile.h), and saves the decisions back as they are made.
+//
+// Nothing the inspector decided is lost silently: decisions that match no change stay in
+// review.json (as "orphaned") and are reported; a review.json that cannot be read, or that was
+// made with other detection parameters, is copied aside before the first save replaces it.
+// The files are small (a few hundred changes load in milliseconds), so this runs on the GUI
+// thread.
+
+#include <QObject>
+#include <QString>
+#include <vector>
+
+#include "core/change/ReviewFile.h"
+
+namespace sw::ui {
+
+class ChangeListModel;
+
+// What open() found, for the inspector.
+struct ReviewLoadReport {
+  int restored = 0;         // decisions carried over to a change
+  int orphaned = 0;         // decisions that found no change (kept in review.json)
+  int set_aside = 0;        // decisions not applied: other parameters (kept in `kept_as`)
+  bool unreadable = false;  // review.json could not be read (kept in `kept_as`)
+  QString kept_as;          // where the old review.json is copied before the first save
+  QString message;          // translated; empty when there is nothing to tell
+  bool isWarning() const { return orphaned > 0 || set_aside > 0 || unreadable; }
+};
+
+class ReviewStore : public QObject {
+  Q_OBJECT
+
+ public:
+  // `model` is not owned and must outlive the store.
+  explicit ReviewStore(ChangeListModel* model, QObject* parent = nullptr);
+
+  // Loads `changes_json` into the model with the decisions of review.json beside it carried
+  // over (carryOverReviews). On failure returns false with a message naming the file and the
+  // problem in *error, and leaves the model and the store as they were.
+  bool open(const QString& changes_json, QString* error = nullptr);
+  bool isOpen() const { return !m_changes_path.isEmpty(); }
+  QString changesPath() const { return m_changes_path; }
+  QString reviewPath() const { return m_review_path; }
+  const ReviewLoadReport& loadReport() const { return m_report; }
+  const std::vector<ReviewRecord>& orphaned() const { return m_orphaned; }
+
+  // Writes review.json now (atomically). On failure returns false with the message in *error
+  // and emits saveFailed.
+  bool save(QString* error = nullptr);
+  // On (the default): every change of a decision in the model is saved at once.
+  void setAutoSave(bool on) { m_autosave = on; }
+  bool autoSave() const { return m_autosave; }
+
+ signals:
+  void saved(const QString& review_path);
+  void saveFailed(const QString& message);
+
+ private:
+  void onReviewChanged();
+
+  ChangeListModel* m_model;
+  QString m_changes_path;
+  QString m_review_path;
+  nlohmann::json m_parameters;
+  std::vector<ReviewRecord> m_orphaned;
+  ReviewLoadReport m_report;
+  bool m_autosave = true;
+};
+
+}  // namespace sw::ui

@@ -1,0 +1,26 @@
+#pragma once
+// Switching the interface language. The library embeds translations/shaftwatch_<lang>.qm under
+// :/i18n; Qt's own strings (standard buttons, file dialogs) come from qtbase_<lang>.qm in Qt's
+// translations directory (Debian package qt6-translations-l10n).
+
+#include <QString>
+#include <QStringList>
+
+class QApplication;
+
+namespace sw::ui {
+
+// Replaces the translators this function installed before. "en" (the language of the source
+// strings) and "de" are known; "" means the system's language. Installing sends a LanguageChange
+// event to every widget, so widgets that retranslate in changeEvent() switch at once. Returns
+// false when no ShaftWatch translation exists for a language other than English (the interface
+// then stays English); a missing Qt translation is only logged.
+bool installTranslation(QApplication& app, const QString& language);
+
+// The language codes that have a translation in the resources, e.g. {"de", "en"}.
+QStringList availableLanguages();
+
+// The resource path of a language's translation, e.g. ":/i18n/shaftwatch_de.qm".
+QString translationResource(const QString& language);
+
+}  // namespace sw::ui

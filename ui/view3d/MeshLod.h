@@ -1,0 +1,86 @@
+#pragma once
+// Levels of detail of a shaft surface for the 3D view, built off the GUI thread from plain core
+// data (no Qt, no VTK: DESIGN.md, VTK objects are touched only on the GUI thread).
+//
+// Why this design: the survey122 reference surface (122 m, 2 cm voxels) has about ten million
+// triangles, and Mesa's llvmpipe on two cores draws a few million triangles per second in a
+// 1280x800 window. So the view keeps two levels, both cut into horizontal depth bands:
+// - coarse: the whole surface decimated by vertex clustering with quadric error placement
+//   (Lindstrom 2000, "Out-of-core simplification of large polygonal models"; the method of
+//   vtkQuadricClustering, written here on our own arrays so it can run on a worker thread and
+//   in one linear pass) to a triangle budget that llvmpipe redraws at >= 20 frames/s;
+// - fine: the full-resolution triangles.
+// The view shows the coarse bands while the camera moves, and the fine bands within a depth window
+// around the slice (or the region looked at) once it stands still. Bands switch by visibility, so
+// the GPU buffers of each band are uploaded once. Coarse and fine triangles are assigned to bands
+// by their centroid, so each level alone covers the surface without cracks; where a fine band
+// meets a coarse one the two outlines differ by at most half a cluster.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/geometry/PointCloud.h"
+#include "core/tsd/Mesh.h"
+
+namespace sw::ui {
+
+// One band of one level, in the arrays VTK takes: scene frame (world minus the scene offset,
+// metres), unit normals into free space, optional per-point displacement (millimetres, NaN where
+// the reference did not observe), triangles as vertex index triples (counter-clockwise seen from
+// free space, like TriangleMesh).
+struct MeshPart {
+  std::vector<float> points;   // x y z per vertex
+  std::vector<float> normals;  // x y z per vertex
+  std::vector<float> displacement_mm;
+  std::vector<std::int32_t> triangles;
+
+  std::size_t vertexCount() const { return points.size() / 3; }
+  std::size_t triangleCount() const { return triangles.size() / 3; }
+  bool empty() const { return triangles.empty(); }
+};
+
+struct MeshLodConfig {
+  // Subtracted from world coordinates (mine-grid eastings and northings do not fit a float).
+  // Keep z at 0, so that scene z is world z and depth is -z.
+  Eigen::Vector3d scene_offset = Eigen::Vector3d::Zero();
+  // Triangles the coarse level aims at; the cluster size follows from the surface area
+  // (about two triangles per cluster cell crossed by the wall).
+  std::size_t coarse_triangles = 120'000;
+  double min_cluster_m = 0.04;  // never finer than this (a few voxels)
+  double band_height_m = 2.0;   // height of a depth band (metres)
+};
+
+struct MeshLod {
+  Bounds3d bounds;  // scene frame, of all vertices
+  // The same without stray bits: x and y between the 1st and 99th percentile of the coarse
+  // vertices (a floating speck of noise must not make the slice plane or the ruler stand off).
+  Bounds3d robust_bounds;
+  double z_top = 0;  // scene z of the top of band 0 (metres)
+  double band_height_m = 0;
+  double cluster_m = 0;          // edge of a clustering cell used for the coarse level
+  std::vector<MeshPart> coarse;  // one per band, band 0 at the top
+  std::vector<MeshPart> fine;    // the same bands at full resolution
+  // Mean x, y of each band's vertices (scene frame): the shaft axis where the band holds a whole
+  // ring of wall; NaN for an empty band.
+  std::vector<Eigen::Vector2d> band_centre_xy;
+  std::size_t coarse_triangles = 0, fine_triangles = 0;
+  bool has_displacement = false;
+  double seconds = 0;  // time to build (wall clock)
+
+  std::size_t bandCount() const { return fine.size(); }
+  // The band holding a scene z, clamped to the bands.
+  int bandAt(double z) const;
+  // Scene z range of a band.
+  double bandTop(int band) const { return z_top - band * band_height_m; }
+  double bandBottom(int band) const { return z_top - (band + 1) * band_height_m; }
+};
+
+// `displacement_m` is empty or holds one value per mesh vertex (metres, NaN unknown). Throws
+// std::invalid_argument when its size does not match. An empty mesh gives an empty MeshLod.
+MeshLod buildMeshLod(const TriangleMesh& mesh, std::span<const float> displacement_m,
+                     const MeshLodConfig& config = {});
+
+}  // namespace sw::ui
