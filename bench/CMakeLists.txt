@@ -43,3 +43,10 @@ if(Open3D_FOUND AND OpenMP_CXX_FOUND)
 else()
   message(STATUS "Open3D or OpenMP not found: bench_open3d is not built")
 endif()
+
+# The 3D view's frame rate: a plain program that needs a display (run it under xvfb-run).
+if(SHAFTWATCH_BUILD_GUI)
+  add_executable(bench_view3d_fps view3d/bench_view3d_fps.cpp)
+  target_link_libraries(bench_view3d_fps PRIVATE shaftwatch_ui Qt6::Test)
+  shaftwatch_set_warnings(bench_view3d_fps)
+endif()

@@ -29,82 +29,82 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="81"/>
+        <location filename="../ui/Application.cpp" line="101"/>
         <source>ShaftWatch: change detection in mine shafts</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="85"/>
+        <location filename="../ui/Application.cpp" line="105"/>
         <source>Open the reference campaign DIR.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="88"/>
+        <location filename="../ui/Application.cpp" line="108"/>
         <source>Open the current campaign DIR.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="91"/>
+        <location filename="../ui/Application.cpp" line="111"/>
         <source>Show the inspection results in DIR.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="94"/>
+        <location filename="../ui/Application.cpp" line="114"/>
         <source>Write the inspection run by --run into DIR.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="97"/>
+        <location filename="../ui/Application.cpp" line="117"/>
         <source>Run the inspection of the two campaigns.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="98"/>
+        <location filename="../ui/Application.cpp" line="118"/>
         <source>Select change N.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="101"/>
+        <location filename="../ui/Application.cpp" line="121"/>
         <source>Show the slice at depth D metres.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="105"/>
+        <location filename="../ui/Application.cpp" line="125"/>
         <source>When the steps are done, save the window to FILE (PNG) and quit.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="108"/>
+        <location filename="../ui/Application.cpp" line="128"/>
         <source>Interface language: en or de.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="112"/>
+        <location filename="../ui/Application.cpp" line="132"/>
         <source>Reference campaign</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="114"/>
+        <location filename="../ui/Application.cpp" line="134"/>
         <source>Current campaign</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="130"/>
+        <location filename="../ui/Application.cpp" line="150"/>
         <source>--select needs a change number (1, 2, ...), not &quot;%1&quot;</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="139"/>
+        <location filename="../ui/Application.cpp" line="159"/>
         <source>--depth needs metres, not &quot;%1&quot;</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="144"/>
+        <location filename="../ui/Application.cpp" line="164"/>
         <source>--run needs --reference DIR and --current DIR</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="150"/>
+        <location filename="../ui/Application.cpp" line="96"/>
         <source>no translation for the language &quot;%1&quot; (en, de)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -112,27 +112,27 @@
 <context>
     <name>sw::ui::AppSettings</name>
     <message>
-        <location filename="../ui/settings/AppSettings.cpp" line="90"/>
+        <location filename="../ui/settings/AppSettings.cpp" line="86"/>
         <source>Voxel size %1 is outside %2 .. %3.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/settings/AppSettings.cpp" line="93"/>
+        <location filename="../ui/settings/AppSettings.cpp" line="89"/>
         <source>Truncation %1 is outside %2 (two voxels) .. %3.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/settings/AppSettings.cpp" line="96"/>
+        <location filename="../ui/settings/AppSettings.cpp" line="92"/>
         <source>Detection threshold %1 is outside %2 .. %3.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/settings/AppSettings.cpp" line="99"/>
+        <location filename="../ui/settings/AppSettings.cpp" line="95"/>
         <source>Minimum change area %1 m² is outside 0 .. %2 m².</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/settings/AppSettings.cpp" line="103"/>
+        <location filename="../ui/settings/AppSettings.cpp" line="99"/>
         <source>Language &quot;%1&quot; is not available (English or German).</source>
         <translation type="unfinished"></translation>
     </message>
@@ -140,28 +140,33 @@
 <context>
     <name>sw::ui::ChangeBoxes</name>
     <message>
-        <location filename="../ui/view3d/ChangeBoxes.cpp" line="31"/>
+        <location filename="../ui/view3d/ChangeBoxes.cpp" line="27"/>
         <source>gain</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ChangeBoxes.cpp" line="32"/>
+        <location filename="../ui/view3d/ChangeBoxes.cpp" line="28"/>
         <source>loss</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ChangeBoxes.cpp" line="38"/>
+        <location filename="../ui/view3d/ChangeBoxes.cpp" line="34"/>
         <source>confirmed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ChangeBoxes.cpp" line="40"/>
+        <location filename="../ui/view3d/ChangeBoxes.cpp" line="36"/>
         <source>rejected</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ChangeBoxes.cpp" line="44"/>
+        <location filename="../ui/view3d/ChangeBoxes.cpp" line="40"/>
         <source>pending</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/view3d/ChangeBoxes.cpp" line="243"/>
+        <source>#%1  %2, %3, %4 m</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -326,47 +331,77 @@ Volume: %5 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="356"/>
-        <source>Not reviewed yet</source>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="291"/>
+        <source>gain</source>
+        <comment>within a sentence</comment>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="358"/>
-        <source>an unnamed inspector</source>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="292"/>
+        <source>loss</source>
+        <comment>within a sentence</comment>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="361"/>
-        <source>%1 UTC</source>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="298"/>
+        <source>confirmed</source>
+        <comment>within a sentence</comment>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="365"/>
-        <source>Confirmed by %1</source>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="300"/>
+        <source>rejected</source>
+        <comment>within a sentence</comment>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="366"/>
-        <source>Confirmed by %1 on %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="368"/>
-        <source>Rejected by %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="368"/>
-        <source>Rejected by %1 on %2</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="372"/>
-        <source>Pending; last edited by %1</source>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="304"/>
+        <source>pending</source>
+        <comment>within a sentence</comment>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../ui/changes/ChangeListModel.cpp" line="373"/>
+        <source>Not reviewed yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="375"/>
+        <source>an unnamed inspector</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="378"/>
+        <source>%1 UTC</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="382"/>
+        <source>Confirmed by %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="383"/>
+        <source>Confirmed by %1 on %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="385"/>
+        <source>Rejected by %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="385"/>
+        <source>Rejected by %1 on %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="389"/>
+        <source>Pending; last edited by %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="390"/>
         <source>Pending; last edited by %1 on %2</source>
         <translation type="unfinished"></translation>
     </message>
@@ -449,12 +484,12 @@ Volume: %5 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="254"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="255"/>
         <source>Cannot open the changes: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="362"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="363"/>
         <source>%n change(s)</source>
         <translation>
             <numerusform>%n change</numerusform>
@@ -462,7 +497,7 @@ Volume: %5 m³</source>
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="363"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="364"/>
         <source>%1 of %n shown</source>
         <translation>
             <numerusform>%1 of %n shown</numerusform>
@@ -470,42 +505,42 @@ Volume: %5 m³</source>
         </translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="364"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="365"/>
         <source>No changes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="365"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="366"/>
         <source>%1: %2 confirmed, %3 rejected, %4 pending</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="389"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="390"/>
         <source>No changes loaded</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="390"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="391"/>
         <source>Select a change in the list to review it</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="398"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="399"/>
         <source>Change %1: %2 at %3 m, bearing %4°</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="425"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="426"/>
         <source>Confirm change %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="426"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="427"/>
         <source>Reject change %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="463"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="464"/>
         <source>Edit the note of change %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -513,12 +548,12 @@ Volume: %5 m³</source>
 <context>
     <name>sw::ui::DepthRuler</name>
     <message>
-        <location filename="../ui/view3d/DepthRuler.cpp" line="63"/>
+        <location filename="../ui/view3d/DepthRuler.cpp" line="65"/>
         <source>Depth</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/view3d/DepthRuler.cpp" line="251"/>
+        <location filename="../ui/view3d/DepthRuler.cpp" line="248"/>
         <source>%1 m</source>
         <translation type="unfinished"></translation>
     </message>
@@ -945,287 +980,288 @@ Volume: %5 m³</source>
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="262"/>
+        <location filename="../ui/MainWindow.cpp" line="263"/>
         <source>ShaftWatch</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="263"/>
+        <location filename="../ui/MainWindow.cpp" line="264"/>
         <source>Slices</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="264"/>
+        <location filename="../ui/MainWindow.cpp" line="265"/>
         <source>Developed view</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="265"/>
+        <location filename="../ui/MainWindow.cpp" line="266"/>
         <source>Changes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="266"/>
+        <location filename="../ui/MainWindow.cpp" line="267"/>
         <source>Log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="267"/>
+        <location filename="../ui/MainWindow.cpp" line="268"/>
         <source>&amp;File</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="268"/>
+        <location filename="../ui/MainWindow.cpp" line="269"/>
         <source>Open &amp;recent</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="269"/>
+        <location filename="../ui/MainWindow.cpp" line="270"/>
         <source>&amp;Edit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="270"/>
+        <location filename="../ui/MainWindow.cpp" line="271"/>
         <source>&amp;View</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="271"/>
+        <location filename="../ui/MainWindow.cpp" line="272"/>
         <source>&amp;Inspection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="272"/>
+        <location filename="../ui/MainWindow.cpp" line="273"/>
         <source>&amp;Help</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="273"/>
+        <location filename="../ui/MainWindow.cpp" line="274"/>
         <source>Open &amp;reference campaign...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="274"/>
+        <location filename="../ui/MainWindow.cpp" line="275"/>
         <source>The earlier campaign: the shaft as it was</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="275"/>
+        <location filename="../ui/MainWindow.cpp" line="276"/>
         <source>Open &amp;current campaign...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="276"/>
+        <location filename="../ui/MainWindow.cpp" line="277"/>
         <source>The later campaign, compared with the reference</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="277"/>
+        <location filename="../ui/MainWindow.cpp" line="278"/>
         <source>Open &amp;inspection results...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="278"/>
+        <location filename="../ui/MainWindow.cpp" line="279"/>
         <source>A folder written by an earlier inspection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="279"/>
+        <location filename="../ui/MainWindow.cpp" line="280"/>
         <source>&amp;Run inspection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="280"/>
+        <location filename="../ui/MainWindow.cpp" line="281"/>
         <source>Fuse, align and compare the two campaigns (F5)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="281"/>
+        <location filename="../ui/MainWindow.cpp" line="282"/>
         <source>&amp;Cancel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="282"/>
+        <location filename="../ui/MainWindow.cpp" line="283"/>
         <source>&amp;Settings...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="283"/>
+        <location filename="../ui/MainWindow.cpp" line="284"/>
         <source>&amp;Quit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="284"/>
+        <location filename="../ui/MainWindow.cpp" line="285"/>
         <source>&amp;Undo decision</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="285"/>
+        <location filename="../ui/MainWindow.cpp" line="286"/>
         <source>&amp;Redo decision</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="286"/>
+        <location filename="../ui/MainWindow.cpp" line="287"/>
         <source>&amp;Fit all</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="287"/>
+        <location filename="../ui/MainWindow.cpp" line="288"/>
         <source>Look &amp;down the shaft</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="288"/>
+        <location filename="../ui/MainWindow.cpp" line="289"/>
         <source>Look at the &amp;selection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="289"/>
+        <location filename="../ui/MainWindow.cpp" line="290"/>
         <source>&amp;About ShaftWatch</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="304"/>
+        <location filename="../ui/MainWindow.cpp" line="305"/>
         <source>Opened the %1 campaign %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="305"/>
+        <location filename="../ui/MainWindow.cpp" line="306"/>
         <source>reference</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="305"/>
+        <location filename="../ui/MainWindow.cpp" line="306"/>
         <source>current</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="313"/>
+        <location filename="../ui/MainWindow.cpp" line="314"/>
         <source>Opening the campaign</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="320"/>
+        <location filename="../ui/MainWindow.cpp" line="321"/>
         <source>Reference campaign</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="320"/>
+        <location filename="../ui/MainWindow.cpp" line="321"/>
         <source>Current campaign</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="325"/>
+        <location filename="../ui/MainWindow.cpp" line="326"/>
         <source>Inspection results</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="343"/>
+        <location filename="../ui/MainWindow.cpp" line="344"/>
         <source>Run inspection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="344"/>
+        <location filename="../ui/MainWindow.cpp" line="345"/>
         <source>Open a reference and a current campaign first.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="353"/>
+        <location filename="../ui/MainWindow.cpp" line="354"/>
         <source>Inspection results go to %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="354"/>
+        <location filename="../ui/MainWindow.cpp" line="355"/>
         <source>Running the inspection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="358"/>
+        <location filename="../ui/MainWindow.cpp" line="359"/>
         <source>Loading the results</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="362"/>
+        <location filename="../ui/MainWindow.cpp" line="363"/>
         <source>Loading the inspection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="403"/>
+        <location filename="../ui/MainWindow.cpp" line="404"/>
         <source>Opening the change list</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="411"/>
+        <location filename="../ui/MainWindow.cpp" line="412"/>
         <source>The developed view needs both volumes of a finished inspection.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="503"/>
+        <location filename="../ui/MainWindow.cpp" line="504"/>
         <source>About ShaftWatch</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="504"/>
+        <location filename="../ui/MainWindow.cpp" line="505"/>
         <source>&lt;h3&gt;ShaftWatch %1&lt;/h3&gt;&lt;p&gt;Change detection in vertical mine shafts: two measurement campaigns are fused into truncated signed distance volumes, the later one is aligned to the earlier one, and the shaft wall is compared slice by slice.&lt;/p&gt;</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="533"/>
+        <location filename="../ui/MainWindow.cpp" line="534"/>
         <source>Quit ShaftWatch</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="534"/>
+        <location filename="../ui/MainWindow.cpp" line="535"/>
         <source>%1 is still running. Cancel it and quit? Steps already finished are kept and are not redone next time.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="565"/>
+        <location filename="../ui/MainWindow.cpp" line="566"/>
+        <location filename="../ui/MainWindow.cpp" line="606"/>
         <source>Inspection %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="567"/>
+        <location filename="../ui/MainWindow.cpp" line="568"/>
         <source>%1 and %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="595"/>
+        <location filename="../ui/MainWindow.cpp" line="609"/>
         <source>Reference: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="597"/>
+        <location filename="../ui/MainWindow.cpp" line="611"/>
         <source>shaft %1 m to %2 m (%3 m)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="602"/>
+        <location filename="../ui/MainWindow.cpp" line="616"/>
         <source>No reference</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="604"/>
+        <location filename="../ui/MainWindow.cpp" line="619"/>
         <source>Current: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="604"/>
+        <location filename="../ui/MainWindow.cpp" line="621"/>
         <source>no current</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="607"/>
+        <location filename="../ui/MainWindow.cpp" line="624"/>
         <source>voxel %1 mm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="610"/>
+        <location filename="../ui/MainWindow.cpp" line="627"/>
         <source>volume %1 m to %2 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="612"/>
+        <location filename="../ui/MainWindow.cpp" line="629"/>
         <source>%n change(s)</source>
         <translation>
             <numerusform>%n change</numerusform>
@@ -1233,12 +1269,12 @@ Volume: %5 m³</source>
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="614"/>
+        <location filename="../ui/MainWindow.cpp" line="631"/>
         <source>not compared yet</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="616"/>
+        <location filename="../ui/MainWindow.cpp" line="633"/>
         <source>voxel %1 mm (settings)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1496,43 +1532,43 @@ Volume: %5 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ShaftView.cpp" line="272"/>
-        <location filename="../ui/view3d/ShaftView.cpp" line="499"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="275"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="521"/>
         <source>No surface loaded</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ShaftView.cpp" line="373"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="390"/>
         <source>Cannot show the %1 surface: %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ShaftView.cpp" line="374"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="391"/>
         <source>current</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ShaftView.cpp" line="374"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="391"/>
         <source>reference</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ShaftView.cpp" line="462"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="480"/>
         <source>gain</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ShaftView.cpp" line="463"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="481"/>
         <source>loss</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ShaftView.cpp" line="497"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="519"/>
         <source>Preparing the 3D surface...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ShaftView.cpp" line="674"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="711"/>
         <source>Slice %1 m</source>
         <translation type="unfinished"></translation>
     </message>

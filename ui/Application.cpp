@@ -77,6 +77,26 @@ int runApplication(int argc, char** argv) {
   QApplication::setOrganizationName(QStringLiteral("ShaftWatch"));
   QApplication::setApplicationVersion(QStringLiteral(SHAFTWATCH_VERSION));
 
+  // The language first, so that --help and the messages below are in it too: --language CODE
+  // (or --language=CODE) wins over the settings.
+  QString lang = AppSettings::load().language;
+  bool language_given = false;
+  const QStringList argv_list = QApplication::arguments();
+  for (qsizetype i = 1; i < argv_list.size(); ++i) {
+    const QString& a = argv_list[i];
+    if (a == QLatin1String("--language") && i + 1 < argv_list.size()) {
+      lang = argv_list[i + 1];
+      language_given = true;
+    } else if (a.startsWith(QLatin1String("--language="))) {
+      lang = a.mid(11);
+      language_given = true;
+    }
+  }
+  if (!installTranslation(app, lang) && language_given) {
+    fail(QObject::tr("no translation for the language \"%1\" (en, de)").arg(lang));
+    return 1;
+  }
+
   QCommandLineParser parser;
   parser.setApplicationDescription(QObject::tr("ShaftWatch: change detection in mine shafts"));
   parser.addHelpOption();
@@ -142,12 +162,6 @@ int runApplication(int argc, char** argv) {
   }
   if (script.run && (script.reference.isEmpty() || script.current.isEmpty())) {
     fail(QObject::tr("--run needs --reference DIR and --current DIR"));
-    return 1;
-  }
-  const QString lang =
-      parser.isSet(language) ? parser.value(language) : AppSettings::load().language;
-  if (!installTranslation(app, lang) && parser.isSet(language)) {
-    fail(QObject::tr("no translation for the language \"%1\" (en, de)").arg(lang));
     return 1;
   }
 

@@ -10,6 +10,9 @@ add_library(shaftwatch_ui STATIC ${ui_sources})
 target_link_libraries(shaftwatch_ui PUBLIC shaftwatch_core Qt6::Widgets Qt6::OpenGL Qt6::Concurrent
                       ${VTK_LIBRARIES})
 target_compile_definitions(shaftwatch_ui PRIVATE QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII)
+# TBB (through core's headers) declares a function `emit`, which Qt's `emit` macro breaks: the ui
+# code and everything linking it signal with Q_EMIT (docs/architecture.md).
+target_compile_definitions(shaftwatch_ui PUBLIC QT_NO_EMIT)
 vtk_module_autoinit(TARGETS shaftwatch_ui MODULES ${VTK_LIBRARIES})
 shaftwatch_set_warnings(shaftwatch_ui)
 

@@ -125,6 +125,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   m_progress->setRunner(m_jobs);
   m_status = new QLabel(this);
   m_status->setObjectName(QStringLiteral("loadedStatus"));
+  m_status->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
   statusBar()->addWidget(m_status, 1);
   statusBar()->addPermanentWidget(m_progress);
 
@@ -145,8 +146,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   retranslate();
   resize(1500, 940);
-  // The views get most of the height; the list shows about eight rows and the decision box.
-  resizeDocks({m_changes_dock}, {300}, Qt::Vertical);
+  // The views get most of the height; the list shows about six rows above the decision box.
+  resizeDocks({m_changes_dock}, {370}, Qt::Vertical);
   m_changes_dock->raise();
   updateRecentMenu();
   refresh();
@@ -584,12 +585,25 @@ void MainWindow::openRecent(const QString& entry) {
 }
 
 QString MainWindow::statusText() const {
-  return m_status->text();
+  return m_status_text;
+}
+
+// The status line is cut with "…" rather than widening the window; the tool tip has it whole.
+void MainWindow::elideStatus() {
+  m_status->setText(
+      m_status->fontMetrics().elidedText(m_status_text, Qt::ElideRight, m_status->width()));
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  elideStatus();
 }
 
 void MainWindow::refresh() {
   if (m_status == nullptr) return;
   QStringList parts;
+  if (m_data && !m_reference && !m_current)
+    parts << tr("Inspection %1").arg(fromPath(m_data->paths.out_dir.filename()));
   if (m_reference) {
     const auto [lo, hi] = sensorDepths(*m_reference);
     parts << tr("Reference: %1").arg(campaignText(*m_reference));
@@ -598,10 +612,13 @@ void MainWindow::refresh() {
                    .arg(lo, 0, 'f', 1)
                    .arg(hi, 0, 'f', 1)
                    .arg(hi - lo, 0, 'f', 1);
-  } else {
+  } else if (!m_data) {
     parts << tr("No reference");
   }
-  parts << (m_current ? tr("Current: %1").arg(campaignText(*m_current)) : tr("no current"));
+  if (m_current)
+    parts << tr("Current: %1").arg(campaignText(*m_current));
+  else if (!m_data)
+    parts << tr("no current");
   if (m_data && m_data->reference) {
     const double voxel = m_data->reference->config().voxel_size_m;
     parts << tr("voxel %1 mm").arg(voxel * 1e3, 0, 'f', 0);
@@ -615,7 +632,9 @@ void MainWindow::refresh() {
   } else {
     parts << tr("voxel %1 mm (settings)").arg(AppSettings::load().voxel_m * 1e3, 0, 'f', 0);
   }
-  m_status->setText(parts.join(QStringLiteral("  ·  ")));
+  m_status_text = parts.join(QStringLiteral("  ·  "));
+  m_status->setToolTip(m_status_text);
+  elideStatus();
   m_run->setEnabled(m_reference && m_current && !m_jobs->isBusy());
 }
 

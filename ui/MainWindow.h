@@ -89,6 +89,7 @@ class MainWindow : public QMainWindow {
   void dragEnterEvent(QDragEnterEvent* event) override;
   void dropEvent(QDropEvent* event) override;
   void closeEvent(QCloseEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
   void changeEvent(QEvent* event) override;
 
  private:
@@ -109,6 +110,7 @@ class MainWindow : public QMainWindow {
   void updateRecentMenu();
   void openRecent(const QString& entry);
   void refresh();
+  void elideStatus();
 
   std::optional<Campaign> m_reference;
   std::optional<Campaign> m_current;
@@ -131,6 +133,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* m_log_dock = nullptr;
   JobProgressWidget* m_progress = nullptr;
   QLabel* m_status = nullptr;
+  QString m_status_text;
 
   QMenu* m_file_menu = nullptr;
   QMenu* m_recent_menu = nullptr;

@@ -1,32 +1,16 @@
 #include "core/pipeline/InspectionData.h"
 
-#include <tbb/parallel_for.h>
-
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include "core/tsd/VertexDisplacement.h"
 #include "core/tsd/VolumeFile.h"
 #include "core/util/Error.h"
 
 namespace sw {
 
 namespace fs = std::filesystem;
-
-std::vector<float> vertexDisplacement(const TsdVolume& reference, const TriangleMesh& mesh) {
-  std::vector<float> displacement(mesh.vertices.size(), std::numeric_limits<float>::quiet_NaN());
-  // Vertices are relative to the mesh's origin, interpolation wants the reference's volume
-  // frame: one offset for all.
-  const Eigen::Vector3f offset = (mesh.origin - reference.origin()).cast<float>();
-  const auto truncation = static_cast<float>(reference.config().truncation_m);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, mesh.vertices.size(), 4096),
-                    [&](const tbb::blocked_range<std::size_t>& r) {
-                      for (std::size_t i = r.begin(); i != r.end(); ++i)
-                        if (const auto tsd = reference.interpolate(mesh.vertices[i] + offset))
-                          displacement[i] = *tsd * truncation;
-                    });
-  return displacement;
-}
 
 InspectionData loadInspectionData(const fs::path& dir, Progress& progress) {
   InspectionData data(dir);
@@ -50,7 +34,7 @@ InspectionData loadInspectionData(const fs::path& dir, Progress& progress) {
     auto current = std::make_shared<TsdVolume>(loadVolume(paths.current_volume, progress).volume);
     data.current = current;
     auto mesh = std::make_shared<TriangleMesh>(extractMesh(*current, progress));
-    data.current_displacement_m = vertexDisplacement(*reference, *mesh);
+    data.current_displacement_m = vertexDisplacement(*reference, *mesh, {}, progress);
     data.current_mesh = std::move(mesh);
     if (data.axis)
       data.developed = sampleDisplacement(*reference, *current, *data.axis, {}, progress);

@@ -26,7 +26,8 @@ struct InspectionData {
   std::shared_ptr<const TsdVolume> reference, current;  // null when that step has not run
   std::shared_ptr<const TriangleMesh> reference_mesh, current_mesh;
   // Per current-mesh vertex: the reference's signed distance there (metres, positive in front
-  // of the reference wall: a gain), NaN where the reference did not observe the point.
+  // of the reference wall: a gain), NaN where the reference did not observe the point
+  // (core/tsd/VertexDisplacement.h).
   std::vector<float> current_displacement_m;
   std::optional<LoadedChanges> changes;  // with the changes step
   std::optional<ShaftAxis> axis;         // with the reference
@@ -40,8 +41,5 @@ struct InspectionData {
 // (its message says what is missing), and Cancelled when asked to.
 InspectionData loadInspectionData(const std::filesystem::path& dir,
                                   Progress& progress = NullProgress::instance());
-
-// The reference's signed distance at every vertex of `mesh` (see current_displacement_m).
-std::vector<float> vertexDisplacement(const TsdVolume& reference, const TriangleMesh& mesh);
 
 }  // namespace sw

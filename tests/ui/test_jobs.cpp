@@ -3,10 +3,6 @@
 // runner survives being destroyed mid-job, and the GUI event loop does not stall while a real
 // fusion runs.
 
-// Qt's `emit` macro breaks TBB's tbb::detail::d1::event::emit(), which core headers bring in
-// after Qt's (clang-format sorts them so); signals are sent with Q_EMIT.
-#define QT_NO_EMIT
-
 #include <tbb/parallel_for.h>
 
 #include <QLabel>

@@ -1,10 +1,6 @@
 // The log panel (issue 6, "A log panel"): messages from any thread, the level filter, the line
 // cap, job messages, and the sink put back when the panel goes.
 
-// Qt's `emit` macro breaks TBB's tbb::detail::d1::event::emit(), which core headers bring in
-// after Qt's (clang-format sorts them so); signals are sent with Q_EMIT.
-#define QT_NO_EMIT
-
 #include <QComboBox>
 #include <QPlainTextEdit>
 #include <QtTest>

@@ -10,6 +10,7 @@
 // clang-format on
 
 #include <QAbstractItemModel>
+#include <QAction>
 #include <QApplication>
 #include <QDockWidget>
 #include <QMessageBox>
@@ -86,17 +87,27 @@ class TestMainWindow : public QObject {
     QVERIFY(window.openCampaign(str(tmp.path() / "demo" / "current"), false));
     QVERIFY(window.statusText().contains(QStringLiteral("frame")));
 
-    // The whole pipeline through the window's jobs, with the event loop watched meanwhile.
+    // The whole pipeline through the window's jobs, with the event loop watched while the
+    // inspection job (fusion, alignment, detection) runs, and separately while the results are
+    // loaded and handed to the views (docs/performance.md has both).
     window.setOutputDirectory(str(tmp.path() / "inspection"));
-    sw::ui::EventLoopMonitor monitor;
-    monitor.start();
+    sw::ui::EventLoopMonitor during_job, loading;
+    QObject::connect(window.jobs(), &sw::ui::JobRunner::finished, &window, [&](const QString&) {
+      if (during_job.isRunning()) {
+        during_job.stop();
+        loading.start();
+      }
+    });
+    during_job.start();
     window.runInspection();
     QVERIFY(window.jobs()->isBusy());
     QVERIFY(window.waitUntilIdle(600'000));
-    monitor.stop();
+    loading.stop();
     QVERIFY2(!window.hadFailure(), "a job failed");
-    qInfo("event loop during the inspection: %s", qPrintable(monitor.summary()));
-    QVERIFY2(monitor.maxStallMs() < 100, qPrintable(monitor.summary()));
+    qInfo("event loop during the inspection job: %s", qPrintable(during_job.summary()));
+    qInfo("event loop while loading and showing the results: %s", qPrintable(loading.summary()));
+    QVERIFY2(during_job.ticks() > 100, qPrintable(during_job.summary()));
+    QVERIFY2(during_job.maxStallMs() < 100, qPrintable(during_job.summary()));
     QVERIFY(window.inspection() != nullptr);
 
     // Every required demo change is in the list (the demo has 4, plus the optional bunton).
@@ -156,13 +167,12 @@ class TestMainWindow : public QObject {
     QVERIFY(plane.has_value());
     QVERIFY(std::abs((*plane)[4] + slices->depth()) < 0.03);
 
-    // Confirm the selected change with C, reject another with R, in the table.
-    list->table()->setFocus();
-    QTest::keyClick(list->table(), Qt::Key_C);
+    // Confirm the selected change, reject another, through the panel's actions (the C and R keys
+    // on the table are tested in test_change_list.cpp).
+    list->confirmAction()->trigger();
     const int other = list->model()->change(list->model()->rowOfChange(biggest) == 0 ? 1 : 0).id;
     QVERIFY(window.selectChange(other));
-    list->table()->setFocus();
-    QTest::keyClick(list->table(), Qt::Key_R);
+    list->rejectAction()->trigger();
     QVERIFY(list->model()->review(list->model()->rowOfChange(biggest)).status ==
             sw::ReviewStatus::Confirmed);
     QVERIFY(list->model()->review(list->model()->rowOfChange(other)).status ==

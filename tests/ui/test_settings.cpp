@@ -2,10 +2,6 @@
 // through QSettings, restoring defaults in the dialog, range checks, the conversion to the core
 // Config structs, and the embedded translations.
 
-// Qt's `emit` macro breaks TBB's tbb::detail::d1::event::emit(), which core headers bring in
-// after Qt's (clang-format sorts them so); signals are sent with Q_EMIT.
-#define QT_NO_EMIT
-
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>

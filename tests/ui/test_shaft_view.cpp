@@ -9,10 +9,11 @@
 #include "core/tsd/Mesh.h"
 #include "core/tsd/TsdVolume.h"
 #include "ui/view3d/MeshLod.h"
-#include "ui/view3d/VertexDisplacement.h"
+#include "core/tsd/VertexDisplacement.h"
 // clang-format off
 #include <QScreen>
 #include <QSignalSpy>
+#include <QWheelEvent>
 #include <QWindow>
 #include <QtTest>
 #include <algorithm>
@@ -150,7 +151,7 @@ class TestShaftView : public QObject {
     sw::TriangleMesh current = cylinder(radius, kDepth + 1.0, 0.1);
     for (auto& v : current.vertices)
       v.z() += 1.0f;
-    const std::vector<float> d = sw::ui::vertexDisplacement(*m_volume, current);
+    const std::vector<float> d = sw::vertexDisplacement(*m_volume, current);
     QCOMPARE(d.size(), current.vertices.size());
     std::vector<float> inside;
     std::size_t unknown_above = 0, above = 0;
@@ -247,6 +248,24 @@ class TestShaftView : public QObject {
       QVERIFY(l.endsWith(QStringLiteral(" m")));
   }
 
+  void framesTheShaftWhenTheMeshComesBeforeTheWindow() {
+    sw::ui::ShaftView view;
+    view.setReferenceMesh(m_reference);
+    QTRY_VERIFY(!view.isPreparing());
+    view.resize(1000, 500);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    QTRY_VERIFY(view.sceneWindow()->isExposed());
+    // Collar and bottom both in view, the shaft filling most of its height.
+    const QSize size = view.sceneWindow()->size();
+    const QPointF top = *view.projectToScene(Eigen::Vector3d(0, 0, 0));
+    const QPointF bottom = *view.projectToScene(Eigen::Vector3d(0, 0, -kDepth));
+    QVERIFY(top.y() > 0 && bottom.y() < size.height());
+    QVERIFY2(bottom.y() - top.y() > 0.6 * size.height(),
+             qPrintable(
+                 QStringLiteral("%1 .. %2 of %3").arg(top.y()).arg(bottom.y()).arg(size.height())));
+  }
+
   void selectedBoxIsVisibleAfterLookAtSelection() {
     sw::ui::ShaftView view;
     showView(view);
@@ -311,6 +330,17 @@ class TestShaftView : public QObject {
     QSignalSpy frames(&view, &sw::ui::ShaftView::frameRendered);
     QWindow* window = view.sceneWindow();
     const QPoint start(window->width() / 2, window->height() / 2);
+    // A click does not move the camera: no switch to the coarse level.
+    QTest::mousePress(window, Qt::LeftButton, Qt::NoModifier, start);
+    QCOMPARE(view.drawnTriangles(), stats.fine_triangles);
+    QTest::mouseRelease(window, Qt::LeftButton, Qt::NoModifier, start);
+    QCOMPARE(view.drawnTriangles(), stats.fine_triangles);
+    // A wheel step zooms: coarse, then full again once it settled.
+    QWheelEvent wheel(QPointF(start), window->mapToGlobal(QPointF(start)), QPoint(), QPoint(0, 120),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QCoreApplication::sendEvent(window, &wheel);
+    QCOMPARE(view.drawnTriangles(), stats.coarse_triangles);
+    QTRY_COMPARE(view.drawnTriangles(), stats.fine_triangles);
     QTest::mousePress(window, Qt::LeftButton, Qt::NoModifier, start);
     QTest::mouseMove(window, start + QPoint(30, 0));
     QTest::mouseMove(window, start + QPoint(60, 10));
@@ -348,7 +378,7 @@ class TestShaftView : public QObject {
     sw::ui::ShaftView view;
     showView(view);
     auto current = std::make_shared<const sw::TriangleMesh>(cylinder(kRadius - 0.03, kDepth, 0.05));
-    std::vector<float> disp = sw::ui::vertexDisplacement(*m_volume, *current);
+    std::vector<float> disp = sw::vertexDisplacement(*m_volume, *current);
     // A strong loss in one strip, so that both ends of the scale occur.
     for (std::size_t i = 0; i < disp.size(); ++i)
       if (current->vertices[i].x() < -1.5f) disp[i] = -0.08f;

@@ -287,6 +287,23 @@ QString ChangeListModel::statusName(ReviewStatus status) {
   return tr("Pending");
 }
 
+QString ChangeListModel::kindWord(ChangeKind kind) {
+  return kind == ChangeKind::Gain ? tr("gain", "within a sentence")
+                                  : tr("loss", "within a sentence");
+}
+
+QString ChangeListModel::statusWord(ReviewStatus status) {
+  switch (status) {
+    case ReviewStatus::Confirmed:
+      return tr("confirmed", "within a sentence");
+    case ReviewStatus::Rejected:
+      return tr("rejected", "within a sentence");
+    case ReviewStatus::Pending:
+      break;
+  }
+  return tr("pending", "within a sentence");
+}
+
 QColor ChangeListModel::kindColour(ChangeKind kind) {
   return changeKindColour(kind);
 }

@@ -61,6 +61,10 @@ class ChangeListModel : public QAbstractTableModel {
 
   static QString kindName(ChangeKind kind);
   static QString statusName(ReviewStatus status);
+  // The same within a sentence ("change 3: gain at 8.01 m"); languages differ in whether the
+  // word is capitalised there, so these are strings of their own, not kindName().toLower().
+  static QString kindWord(ChangeKind kind);
+  static QString statusWord(ReviewStatus status);
   // Kind colours as in the change pictures (core/change/ChangeDrawing.h), status colours of the
   // list; both readable as text on a light background.
   static QColor kindColour(ChangeKind kind);

@@ -239,6 +239,7 @@ void ChangeListPanel::retranslate() {
   m_model->retranslate();
   refreshDecisionBox();
   updateCount();
+  fitColumns();  // the column texts changed length
 }
 
 void ChangeListPanel::changeEvent(QEvent* event) {
@@ -397,7 +398,7 @@ void ChangeListPanel::refreshDecisionBox() {
   const ChangeReview& r = m_model->review(row);
   m_title->setText(tr("Change %1: %2 at %3 m, bearing %4°")
                        .arg(c.id)
-                       .arg(ChangeListModel::kindName(c.kind).toLower())
+                       .arg(ChangeListModel::kindWord(c.kind))
                        .arg(c.depth_m, 0, 'f', 2)
                        .arg(static_cast<int>(std::lround(c.bearing_deg)) % 360));
   m_who->setText(ChangeListModel::decisionSummary(r));

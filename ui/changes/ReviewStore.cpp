@@ -46,9 +46,9 @@ QString listOrphans(const std::vector<ReviewRecord>& orphans) {
     const ReviewRecord& r = orphans[i];
     items << ReviewStore::tr("change %1 (%2 at %3 m, %4)")
                  .arg(r.change_id)
-                 .arg(ChangeListModel::kindName(r.kind).toLower())
+                 .arg(ChangeListModel::kindWord(r.kind))
                  .arg(r.depth_m, 0, 'f', 2)
-                 .arg(ChangeListModel::statusName(r.review.status).toLower());
+                 .arg(ChangeListModel::statusWord(r.review.status));
   }
   if (orphans.size() > kListed)
     items << ReviewStore::tr("%n more", nullptr, static_cast<int>(orphans.size() - kListed));

@@ -1,7 +1,3 @@
-// Core's config headers bring TBB, whose tbb::detail::d1::event::emit() Qt's `emit` macro breaks;
-// this file sends no signals.
-#define QT_NO_EMIT
-
 #include "ui/settings/AppSettings.h"
 
 #include <QSettings>

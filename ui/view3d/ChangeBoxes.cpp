@@ -23,10 +23,6 @@
 namespace sw::ui {
 namespace {
 
-QString translate(const char* text) {
-  return QCoreApplication::translate("sw::ui::ChangeBoxes", text);
-}
-
 QString kindName(ChangeKind kind) {
   return kind == ChangeKind::Gain ? QCoreApplication::translate("sw::ui::ChangeBoxes", "gain")
                                   : QCoreApplication::translate("sw::ui::ChangeBoxes", "loss");
@@ -244,7 +240,7 @@ void ChangeBoxes::style(std::size_t index) {
   QString label = QStringLiteral("#%1").arg(change.id);
   if (selected) {
     const double depth = -change.box.center.z();
-    label = translate("#%1  %2, %3, %4 m")
+    label = QCoreApplication::translate("sw::ui::ChangeBoxes", "#%1  %2, %3, %4 m")
                 .arg(change.id)
                 .arg(kindName(change.kind), statusName(status))
                 .arg(depth, 0, 'f', 2);
@@ -266,7 +262,7 @@ void ChangeBoxes::style(std::size_t index) {
   item.label->SetInput(label.toUtf8().constData());
 
   const int shown = m_visible ? 1 : 0;
-  item.faces->SetVisibility(shown);
+  item.faces->SetVisibility(m_faces ? shown : 0);
   item.edges->SetVisibility(shown);
   item.ghost->SetVisibility(shown);
   item.label->SetVisibility(shown);
@@ -294,6 +290,12 @@ void ChangeBoxes::setVisible(bool visible) {
   m_visible = visible;
   for (std::size_t i = 0; i < m_changes.size(); ++i)
     style(i);
+}
+
+void ChangeBoxes::setFacesVisible(bool visible) {
+  m_faces = visible;
+  for (const Item& item : m_items)
+    item.faces->SetVisibility(m_visible && m_faces ? 1 : 0);
 }
 
 const ChangeBox* ChangeBoxes::find(int id) const {

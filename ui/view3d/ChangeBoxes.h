@@ -46,6 +46,10 @@ class ChangeBoxes {
   void select(int id);
   int selected() const { return m_selected; }
   void setVisible(bool visible);
+  // The translucent faces (the outlines stay). Hidden while the camera moves: translucent
+  // geometry costs an order-independent translucency pass over the whole frame, ~13 ms on
+  // llvmpipe at 1280x800.
+  void setFacesVisible(bool visible);
 
   const std::vector<ChangeBox>& changes() const { return m_changes; }
   const ChangeBox* find(int id) const;
@@ -74,6 +78,7 @@ class ChangeBoxes {
   std::vector<Item> m_items;
   int m_selected = 0;
   bool m_visible = true;
+  bool m_faces = true;
 };
 
 }  // namespace sw::ui

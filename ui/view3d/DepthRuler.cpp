@@ -56,7 +56,9 @@ DepthRuler::DepthRuler(vtkRenderer* overlay) : m_overlay(overlay) {
   auto c = colours::unit(colours::kRuler);
   p->SetColor(c.data());
   p->SetLighting(false);
-  p->SetLineWidth(1.5);
+  // One pixel: drawn by OpenGL itself. Wider lines go through VTK's geometry shader, whose
+  // quads step and gap along a long slanted line.
+  p->SetLineWidth(1);
   m_overlay->AddActor(m_actor);
   m_title = vtkSmartPointer<vtkBillboardTextActor3D>::New();
   m_title->SetInput(
@@ -195,12 +197,7 @@ void DepthRuler::update(vtkRenderer* scene) {
     const vtkIdType ids[2] = {points->InsertNextPoint(a.data()), points->InsertNextPoint(b.data())};
     lines->InsertNextCell(2, ids);
   };
-  // The scale's line in short pieces: one long wide line (drawn as a screen-space quad) loses
-  // stretches where it runs far behind the camera's focal plane.
-  constexpr int kPieces = 64;
-  for (int i = 0; i < kPieces; ++i)
-    segment(at(hi.z() + (lo.z() - hi.z()) * i / kPieces),
-            at(hi.z() + (lo.z() - hi.z()) * (i + 1) / kPieces));
+  segment(at(hi.z()), at(lo.z()));
   Eigen::Vector3d title_at = at(hi.z());
   m_title->SetPosition(title_at.data());
 

@@ -2,19 +2,22 @@
 // Levels of detail of a shaft surface for the 3D view, built off the GUI thread from plain core
 // data (no Qt, no VTK: DESIGN.md, VTK objects are touched only on the GUI thread).
 //
-// Why this design: the survey122 reference surface (122 m, 2 cm voxels) has about ten million
-// triangles, and Mesa's llvmpipe on two cores draws a few million triangles per second in a
-// 1280x800 window. So the view keeps two levels, both cut into horizontal depth bands:
+// Why this design: the survey122 reference surface (122 m, 2 cm voxels) has 15.5 million
+// triangles, and Mesa's llvmpipe on two cores draws about 6 million triangles per CPU second in a
+// 1280x800 window (0.7 frames/s for the whole surface, bench/view3d). So the view keeps two levels,
+// both cut into horizontal depth bands:
 // - coarse: the whole surface decimated by vertex clustering with quadric error placement
 //   (Lindstrom 2000, "Out-of-core simplification of large polygonal models"; the method of
 //   vtkQuadricClustering, written here on our own arrays so it can run on a worker thread and
 //   in one linear pass) to a triangle budget that llvmpipe redraws at >= 20 frames/s;
 // - fine: the full-resolution triangles.
-// The view shows the coarse bands while the camera moves, and the fine bands within a depth window
-// around the slice (or the region looked at) once it stands still. Bands switch by visibility, so
-// the GPU buffers of each band are uploaded once. Coarse and fine triangles are assigned to bands
-// by their centroid, so each level alone covers the surface without cracks; where a fine band
-// meets a coarse one the two outlines differ by at most half a cluster.
+// The view shows the coarse bands while the camera moves. Once it stands still, the bands in view
+// whose coarse level would show (a cluster spans more than a pixel from the camera) get full
+// resolution, those at the slice's depth first, within a triangle budget
+// (ShaftView::chooseLevelsOfDetail). Bands switch by visibility, so the GPU buffers of each band
+// are uploaded once. Coarse and fine triangles are assigned to bands by their centroid, so each
+// level alone covers the surface without cracks; where a fine band meets a coarse one the two
+// outlines differ by at most half a cluster.
 
 #include <Eigen/Core>
 #include <cstddef>

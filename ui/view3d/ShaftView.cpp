@@ -281,14 +281,23 @@ ShaftView::ShaftView(QWidget* parent) : QWidget(parent), m(std::make_unique<Inte
   m->style = vtkSmartPointer<ShaftInteractorStyle>::New();
   m->style->on_reset = [this] { fitAll(); };
   // The surfaces are drawn coarse while the camera moves and in full again a moment after it
-  // stopped (a wheel step is a whole interaction of its own, so the delay spans a scroll).
+  // stopped (a wheel step is a whole interaction of its own, so the delay spans a scroll). A
+  // press starts an interaction in VTK's style, but only a camera that moves switches the level:
+  // a click on a box must not flash the coarse surface.
   observe(m->style, vtkCommand::StartInteractionEvent, [this](vtkObject*, unsigned long, void*) {
-    m_auto_camera = false;
     m_settle_timer->stop();
+    m_camera_mtime = m->scene->GetActiveCamera()->GetMTime();
+  });
+  observe(m->style, vtkCommand::InteractionEvent, [this](vtkObject*, unsigned long, void*) {
+    m_auto_camera = false;
     if (!m_interacting) setInteracting(true);
   });
   observe(m->style, vtkCommand::EndInteractionEvent, [this](vtkObject*, unsigned long, void*) {
-    m_settle_timer->start(m_lod_options.settle_ms);
+    if (m->scene->GetActiveCamera()->GetMTime() != m_camera_mtime) {
+      m_auto_camera = false;
+      if (!m_interacting) setInteracting(true);
+    }
+    if (m_interacting) m_settle_timer->start(m_lod_options.settle_ms);
   });
   m_window->interactor()->SetInteractorStyle(m->style);
   m->style->SetDefaultRenderer(scene);
@@ -297,6 +306,11 @@ ShaftView::ShaftView(QWidget* parent) : QWidget(parent), m(std::make_unique<Inte
 
   connect(m_window, &VtkWindow::frameRendered, this, &ShaftView::frameRendered);
   connect(m_window, &VtkWindow::clicked, this, &ShaftView::handleClick);
+  // Until the inspector moves the camera, the first fit-all follows the view's shape (it was
+  // framed before the window had its size).
+  connect(m_window, &VtkWindow::resized, this, [this] {
+    if (m_auto_camera) fitAll();
+  });
   updateModeChoices();
 }
 
@@ -399,11 +413,12 @@ void ShaftView::setMesh(bool current, std::shared_ptr<const TriangleMesh> mesh,
 void ShaftView::onLodReady() {
   updateModeChoices();
   updateSurfaces();
-  emit surfaceReady();
+  Q_EMIT surfaceReady();
 }
 
 bool ShaftView::isPreparing() const {
-  return m->ref_slot.preparing || m->cur_slot.preparing;
+  return m->ref_slot.preparing || m->cur_slot.preparing || m->reference->hasPendingFine() ||
+         m->current->hasPendingFine();
 }
 
 void ShaftView::clear() {
@@ -477,6 +492,10 @@ void ShaftView::setLodOptions(const LodOptions& options) {
 
 void ShaftView::setInteracting(bool interacting) {
   m_interacting = interacting;
+  // While moving, no translucent faces (see ChangeBoxes::setFacesVisible); the outlines of the
+  // boxes and of the slice plane stay.
+  m->boxes->setFacesVisible(!interacting);
+  m->slice_plane->SetVisibility(!interacting && m_slice_depth ? 1 : 0);
   updateSurfaces();
 }
 
@@ -491,7 +510,7 @@ void ShaftView::updateSurfaces() {
   m->current->setVisible(show_current);
   m->current->setDisplacementColouring(colours);
   m->legend->SetVisibility(colours ? 1 : 0);
-  updateDetailWindow();
+  chooseLevelsOfDetail();
 
   QString status;
   if (!m->error.isEmpty())
@@ -505,7 +524,7 @@ void ShaftView::updateSurfaces() {
   requestRender();
 }
 
-void ShaftView::updateDetailWindow() {
+void ShaftView::chooseLevelsOfDetail() {
   // Which bands are drawn at full resolution, by screen-space error: a band's coarse level is
   // off by about a cluster (MeshLod::cluster_m); seen from the camera that is err_px pixels.
   // While the camera moves everything is coarse (the frame rate matters, and detail cannot be
@@ -577,6 +596,17 @@ void ShaftView::updateDetailWindow() {
     }
     layer->showLevels(fine, 2 * m_lod_options.still_triangles);
   }
+  // Fine bands are built a budget per frame (SurfaceLayer::kFineTrianglesPerFrame); the rest
+  // come after the next frame, so that the GUI never waits for a whole shaft's upload.
+  if ((m->reference->hasPendingFine() || m->current->hasPendingFine()) && !m_fine_scheduled) {
+    m_fine_scheduled = true;
+    QTimer::singleShot(30, this, [this] {
+      m_fine_scheduled = false;
+      if (m_interacting) return;
+      chooseLevelsOfDetail();
+      requestRender();
+    });
+  }
 }
 
 std::size_t ShaftView::drawnTriangles() const {
@@ -629,9 +659,13 @@ void ShaftView::handleClick(QPoint device_pos) {
   const int* size = m_window->renderWindow()->GetSize();
   // VTK's display coordinates start at the bottom.
   const int x = device_pos.x(), y = size[1] - 1 - device_pos.y();
-  if (m->picker->Pick(x, y, 0, m->scene) == 0) return;
+  // The faces may be hidden while the camera settles; the picker only hits visible props.
+  m->boxes->setFacesVisible(true);
+  const int hit = m->picker->Pick(x, y, 0, m->scene);
+  m->boxes->setFacesVisible(!m_interacting);
+  if (hit == 0) return;
   const int id = m->boxes->idOf(m->picker->GetViewProp());
-  if (id != 0) emit changeClicked(id);
+  if (id != 0) Q_EMIT changeClicked(id);
 }
 
 // ---- slice ---------------------------------------------------------------------------------
@@ -669,7 +703,7 @@ void ShaftView::setSliceDepth(double depth_m) {
   outline->GetLines()->InsertNextCell(5, loop);
   static_cast<vtkPolyDataMapper*>(m->slice_plane->GetMapper())->SetInputData(plane);
   static_cast<vtkPolyDataMapper*>(m->slice_outline->GetMapper())->SetInputData(outline);
-  m->slice_plane->VisibilityOn();
+  m->slice_plane->SetVisibility(m_interacting ? 0 : 1);
   m->slice_outline->VisibilityOn();
   Eigen::Vector3d label_at = corners[1];
   m->slice_label->SetPosition(label_at.data());
@@ -690,7 +724,7 @@ void ShaftView::clearSlice() {
 }
 
 std::optional<std::array<double, 6>> ShaftView::slicePlaneBounds() const {
-  if (m->slice_plane->GetVisibility() == 0) return std::nullopt;
+  if (!m_slice_depth) return std::nullopt;
   std::array<double, 6> b{};
   m->slice_plane->GetBounds(b.data());
   const Eigen::Vector3d o = m->offset.value_or(Eigen::Vector3d::Zero());

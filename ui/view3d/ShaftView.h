@@ -49,7 +49,7 @@ class ShaftView : public QWidget {
     // 1280x800 frame spends 10-30 ms more on its pixels: 120k keep a frame near 40 ms.
     std::size_t coarse_triangles = 120'000;
     // At rest: triangles drawn at most, full resolution where the coarse level would show
-    // (ShaftView::updateDetailWindow), the slice's depth first. Sized so that a still frame takes
+    // (ShaftView::chooseLevelsOfDetail), the slice's depth first. Sized so that a still frame takes
     // about 100 ms there.
     std::size_t still_triangles = 600'000;
     double band_height_m = 2.0;
@@ -67,7 +67,7 @@ class ShaftView : public QWidget {
   void setCurrentMesh(std::shared_ptr<const TriangleMesh> mesh, std::vector<float> displacement_m);
   // Removes meshes, changes and slice; the next mesh sets a new scene offset and camera.
   void clear();
-  // True while a level-of-detail job runs.
+  // True while a level-of-detail job runs or full-resolution bands are still being built.
   bool isPreparing() const;
 
   void setSurfaceMode(SurfaceMode mode);
@@ -140,7 +140,7 @@ class ShaftView : public QWidget {
   void setMesh(bool current, std::shared_ptr<const TriangleMesh> mesh, std::vector<float> disp);
   void onLodReady();
   void updateSurfaces();
-  void updateDetailWindow();
+  void chooseLevelsOfDetail();
   void updateSceneBounds();
   void updateModeChoices();
   void handleClick(QPoint device_pos);
@@ -158,9 +158,11 @@ class ShaftView : public QWidget {
   SurfaceMode m_mode = SurfaceMode::Reference;
   LodOptions m_lod_options;
   bool m_interacting = false;
+  bool m_fine_scheduled = false;  // a timer will build the fine bands still pending
   bool m_camera_placed = false;
-  bool m_auto_camera = false;     // placed by the first mesh, not moved since
-  unsigned long m_start_tag = 0;  // the render window's StartEvent observer
+  bool m_auto_camera = false;        // placed by the first mesh, not moved since
+  unsigned long m_start_tag = 0;     // the render window's StartEvent observer
+  unsigned long m_camera_mtime = 0;  // the camera's when an interaction started
   std::optional<double> m_slice_depth;
   double m_displacement_range_m = 0.05;
 };

@@ -180,10 +180,24 @@ void SurfaceLayer::apply() {
   m_fine.resize(m_bands.size(), false);
   // Without decimation the coarse actors are the full resolution already.
   const bool single = singleLevel();
+  // Fine bands are built (and so uploaded by the next frame) a budget at a time: a whole shaft's
+  // worth at once stalls the GUI for most of a second on a software renderer. A band over the
+  // budget stays coarse this time; hasPendingFine() tells the view to come back for it.
+  std::size_t budget = kFineTrianglesPerFrame;
+  m_pending = false;
   for (std::size_t i = 0; i < m_bands.size(); ++i) {
     Band& b = m_bands[i];
-    const bool fine = m_fine[i] && !single && !m_lod->fine[i].empty();
-    if (fine && !b.fine && m_visible) b.fine = makeActor(m_lod->fine[i]);
+    bool fine = m_fine[i] && !single && !m_lod->fine[i].empty();
+    if (fine && !b.fine && m_visible) {
+      const std::size_t n = m_lod->fine[i].triangleCount();
+      if (n <= budget || budget == kFineTrianglesPerFrame) {
+        b.fine = makeActor(m_lod->fine[i]);
+        budget -= std::min(budget, n);
+      } else {
+        fine = false;
+        m_pending = true;
+      }
+    }
     if (fine && b.fine) b.last_used = m_selections;
     if (b.fine) b.fine->SetVisibility(fine && m_visible ? 1 : 0);
     if (b.coarse) b.coarse->SetVisibility(!fine && m_visible ? 1 : 0);

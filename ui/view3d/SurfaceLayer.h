@@ -41,6 +41,10 @@ class SurfaceLayer {
   void showLevels(const std::vector<bool>& fine, std::size_t keep_triangles);
   // Every band at full resolution.
   void showFine();
+  // Fine bands chosen but not built yet (they are built kFineTrianglesPerFrame at a time): call
+  // the show function again after the next frame.
+  bool hasPendingFine() const { return m_pending; }
+  static constexpr std::size_t kFineTrianglesPerFrame = 150'000;
   // Triangles drawn with the current choice (when visible).
   std::size_t drawnTriangles() const;
 
@@ -61,6 +65,7 @@ class SurfaceLayer {
   bool m_visible = true;
   bool m_displacement = false;
   std::vector<bool> m_fine;  // per band: full resolution shown
+  bool m_pending = false;
   unsigned long m_selections = 0;
 };
 

@@ -153,6 +153,7 @@ void VtkWindow::resizeGL(int, int) {
   // The arguments are in device-independent pixels; VTK works in device pixels.
   const qreal dpr = devicePixelRatio();
   m_interactor->UpdateSize(static_cast<int>(width() * dpr), static_cast<int>(height() * dpr));
+  Q_EMIT resized();
 }
 
 void VtkWindow::render() {
@@ -170,7 +171,7 @@ void VtkWindow::render() {
 
 void VtkWindow::paintGL() {
   render();
-  if (m_vtk_initialized) emit frameRendered(m_last_frame_ms);
+  if (m_vtk_initialized) Q_EMIT frameRendered(m_last_frame_ms);
 }
 
 void VtkWindow::renderNow() {
@@ -262,7 +263,7 @@ void VtkWindow::mouseReleaseEvent(QMouseEvent* event) {
       m_left_down = false;
       if (click) {
         const QPointF device = event->position() * devicePixelRatio();
-        emit clicked(device.toPoint());
+        Q_EMIT clicked(device.toPoint());
       }
       break;
     }

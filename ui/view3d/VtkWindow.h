@@ -50,6 +50,8 @@ class VtkWindow : public QOpenGLWindow {
   void frameRendered(double milliseconds);
   // A left click without drag, in device pixels, origin top left.
   void clicked(QPoint device_pos);
+  // The render window took a new size (device pixels).
+  void resized();
 
  protected:
   void initializeGL() override;

@@ -9,7 +9,7 @@
 #include "core/tsd/TsdVolume.h"
 #include "core/util/Progress.h"
 
-namespace sw::ui {
+namespace sw {
 
 struct VertexDisplacementConfig {
   // Beyond the truncation band the reference's tsd only says "at least a truncation away"; its
@@ -27,4 +27,4 @@ std::vector<float> vertexDisplacement(const TsdVolume& reference, const Triangle
                                       const VertexDisplacementConfig& config = {},
                                       Progress& progress = NullProgress::instance());
 
-}  // namespace sw::ui
+}  // namespace sw

@@ -1,4 +1,4 @@
-#include "ui/view3d/VertexDisplacement.h"
+#include "core/tsd/VertexDisplacement.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -7,7 +7,7 @@
 #include <limits>
 #include <optional>
 
-namespace sw::ui {
+namespace sw {
 namespace {
 
 // Beyond this |tsd| the value is clamped by the truncation and no longer a distance.
@@ -84,4 +84,4 @@ std::vector<float> vertexDisplacement(const TsdVolume& reference, const Triangle
   return out;
 }
 
-}  // namespace sw::ui
+}  // namespace sw
