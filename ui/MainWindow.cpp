@@ -352,11 +352,15 @@ void MainWindow::runInspection() {
   AppSettings::load().applyTo(config);
   const QString out = outputDirectory();
   sw::logInfo(tr("Inspection results go to %1").arg(out).toStdString());
-  m_jobs->start(tr("Running the inspection"), [config](Progress& progress) {
-    fs::create_directories(config.out_dir.parent_path());
-    sw::runInspection(config, progress);
-  });
-  loadInspection(out, tr("Loading the results"));
+  // The results are loaded only when the run succeeded: a failed or cancelled run leaves the
+  // inspection shown before, and one dialog about what went wrong.
+  m_jobs->startWithResult(
+      tr("Running the inspection"),
+      [config](Progress& progress) {
+        fs::create_directories(config.out_dir.parent_path());
+        return sw::runInspection(config, progress).steps.size();
+      },
+      this, [this, out](std::size_t) { loadInspection(out, tr("Loading the results")); });
 }
 
 void MainWindow::openInspection(const QString& directory) {
