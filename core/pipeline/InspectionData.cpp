@@ -1,7 +1,5 @@
 #include "core/pipeline/InspectionData.h"
 
-#include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "core/tsd/VertexDisplacement.h"
