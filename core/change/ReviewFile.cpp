@@ -42,17 +42,7 @@ class ReviewReader {
   explicit ReviewReader(const std::string& name) : r_(name) {}
 
   ReviewDocument read(const json& doc) const {
-    if (!doc.is_object()) r_.fail("", "the top level must be a JSON object");
-    if (r_.string(r_.member(doc, "format", "format"), "format") != kFormat)
-      r_.fail("format", "is not \"shaftwatch-review\"; this is not a review file");
-    const json& version = r_.member(doc, "version", "version");
-    if (!version.is_number_integer()) r_.fail("version", "must be an integer");
-    if (version.is_number_unsigned() ? version.get<std::uint64_t>() > std::uint64_t{kVersion}
-                                     : version.get<std::int64_t>() > std::int64_t{kVersion})
-      r_.fail("version", "version " + version.dump() +
-                             " was written by a newer ShaftWatch (this one reads version 1)");
-    if (version.get<std::int64_t>() < kVersion)
-      r_.fail("version", "version " + version.dump() + " is not supported (this reads version 1)");
+    r_.header(doc, kFormat, "a review file", kVersion);
 
     ReviewDocument out;
     out.created_by = r_.optionalString(doc, "created_by", "");

@@ -1,6 +1,8 @@
 #include "core/util/JsonReader.h"
 
 #include <cmath>
+#include <cstdint>
+#include <string>
 
 #include "core/util/Error.h"
 
@@ -87,6 +89,22 @@ std::vector<Pose> JsonReader::poses(const json& obj, const std::string& key) con
   for (std::size_t i = 0; i < a.size(); ++i)
     out.push_back(pose(a[i], key + "[" + std::to_string(i) + "]"));
   return out;
+}
+
+void JsonReader::header(const nlohmann::json& doc, const std::string& format,
+                        const std::string& what, int version) const {
+  if (!doc.is_object()) fail("", "the top level must be a JSON object");
+  if (string(member(doc, "format", "format"), "format") != format)
+    fail("format", "is not \"" + format + "\"; this is not " + what);
+  const nlohmann::json& v = member(doc, "version", "version");
+  if (!v.is_number_integer()) fail("version", "must be an integer");
+  const std::string reads = " (this one reads version " + std::to_string(version) + ")";
+  if (v.is_number_unsigned() ? v.get<std::uint64_t>() > static_cast<std::uint64_t>(version)
+                             : v.get<std::int64_t>() > std::int64_t{version})
+    fail("version", "version " + v.dump() + " was written by a newer ShaftWatch" + reads);
+  if (v.get<std::int64_t>() < version)
+    fail("version", "version " + v.dump() + " is not supported (this reads version " +
+                        std::to_string(version) + ")");
 }
 
 }  // namespace sw

@@ -22,6 +22,11 @@ class JsonReader {
   explicit JsonReader(std::string name) : name_(std::move(name)) {}
 
   [[noreturn]] void fail(const std::string& path, const std::string& problem) const;
+  // The top level of a versioned ShaftWatch file: a JSON object whose "format" is `format`
+  // (else "this is not a `what`") and whose integer "version" is exactly `version` (newer and
+  // older ones are refused, saying which).
+  void header(const nlohmann::json& doc, const std::string& format, const std::string& what,
+              int version) const;
 
   const nlohmann::json& member(const nlohmann::json& obj, const std::string& key,
                                const std::string& path) const;
