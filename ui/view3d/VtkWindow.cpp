@@ -212,29 +212,16 @@ void VtkWindow::setEventPosition(const QPointF& pos, Qt::KeyboardModifiers modif
 }
 
 void VtkWindow::mousePressEvent(QMouseEvent* event) {
-  setEventPosition(event->position(), event->modifiers());
-  switch (event->button()) {
-    case Qt::LeftButton:
-      m_left_down = true;
-      m_dragged = false;
-      m_press_pos = event->position().toPoint();
-      m_interactor->InvokeEvent(vtkCommand::LeftButtonPressEvent, nullptr);
-      break;
-    case Qt::MiddleButton:
-      m_interactor->InvokeEvent(vtkCommand::MiddleButtonPressEvent, nullptr);
-      break;
-    case Qt::RightButton:
-      m_interactor->InvokeEvent(vtkCommand::RightButtonPressEvent, nullptr);
-      break;
-    default:
-      break;
-  }
-  event->accept();
+  press(event, 0);
 }
 
 void VtkWindow::mouseDoubleClickEvent(QMouseEvent* event) {
   // Qt sends a double click in place of the second press.
-  setEventPosition(event->position(), event->modifiers(), 1);
+  press(event, 1);
+}
+
+void VtkWindow::press(QMouseEvent* event, int repeat) {
+  setEventPosition(event->position(), event->modifiers(), repeat);
   switch (event->button()) {
     case Qt::LeftButton:
       m_left_down = true;

@@ -70,6 +70,8 @@ class VtkWindow : public QOpenGLWindow {
  private:
   void render();
   void releaseVtk();
+  // A press or, with repeat 1, the second press of a double click.
+  void press(QMouseEvent* event, int repeat);
   // Mouse position in VTK's convention: device pixels, origin bottom left.
   void setEventPosition(const QPointF& pos, Qt::KeyboardModifiers modifiers, int repeat = 0);
 
