@@ -1,6 +1,9 @@
 #include "core/change/ChangeClusters.h"
 
+#include <tbb/parallel_for.h>
+
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -241,7 +244,8 @@ std::vector<std::vector<std::size_t>> clusterVoxels(const std::vector<ChangedVox
 namespace {
 
 // One cluster of changed voxels of one kind measured on the surfaces of both volumes; nothing
-// where it is a splinter or has no measurable displacement.
+// where it has no measurable displacement. Splinters are measured too (the false-alarm limit
+// is fitted to every cluster); the caller drops them.
 std::optional<DetectedChange> measureCluster(const std::vector<VoxelIndex>& cluster,
                                              ChangeKind kind, const ClusterContext& ctx) {
   const double voxel = ctx.reference.config().voxel_size_m;
@@ -313,7 +317,6 @@ std::optional<DetectedChange> measureCluster(const std::vector<VoxelIndex>& clus
   std::vector<Eigen::Vector3d> points = cur;
   points.insert(points.end(), ref.begin(), ref.end());
   const double area_m2 = footprintArea(points, pcaBox(points), voxel);
-  if (area_m2 < ctx.config.min_area_m2) return std::nullopt;
   points.insert(points.end(), moved_to.begin(), moved_to.end());
   DetectedChange c;
   c.kind = kind;
@@ -323,6 +326,7 @@ std::optional<DetectedChange> measureCluster(const std::vector<VoxelIndex>& clus
   c.mean_displacement_m = std::accumulate(displacement.begin(), displacement.end(), 0.0) /
                           static_cast<double>(displacement.size());
   c.volume_m3 = c.area_m2 * c.mean_displacement_m;
+  c.excess_volume_m3 = c.area_m2 * (c.mean_displacement_m - ctx.limit.threshold_m);
   c.depth_m = -c.box.center.z();
   c.bearing_deg = ctx.axis.bearingDeg(c.box.center);
   const double sigma = std::max(ctx.limit.threshold_m / 1.96, 1e-4);
@@ -335,8 +339,24 @@ std::optional<DetectedChange> measureCluster(const std::vector<VoxelIndex>& clus
 
 }  // namespace
 
-std::vector<DetectedChange> measureChanges(const std::vector<ChangedVoxel>& voxels,
-                                           const ClusterContext& ctx) {
+ExcessTail fitExcessTail(std::vector<double> excess_m3, double length_m, double rate_per_100m) {
+  const std::size_t n = excess_m3.size();
+  if (n < kMinTailClusters || !(rate_per_100m > 0) || !(length_m > 0)) return {};
+  const double q50 = percentile(excess_m3, 0.5), q75 = percentile(excess_m3, 0.75);
+  ExcessTail tail;
+  tail.scale_m3 = std::max(kTailToBody * (q75 - q50) / std::log(2.0), 1e-12);
+  // 0.5 n exp(-(s - q50) / scale) clusters at least s, per the shaft's length.
+  const double allowed = rate_per_100m * length_m / 100.0;
+  tail.limit_m3 =
+      std::max(0.0, q50 + tail.scale_m3 * std::log(0.5 * static_cast<double>(n) / allowed));
+  return tail;
+}
+
+// How far above the false-alarm limit a change must stand to be left out of the next fit of the
+// tail (measureChanges).
+constexpr double kClearlyReal = 2.0;
+
+MeasuredChanges measureChanges(const std::vector<ChangedVoxel>& voxels, const ClusterContext& ctx) {
   const double voxel = ctx.reference.config().voxel_size_m;
   auto clusterOf = [](const std::vector<ChangedVoxel>& from,
                       const std::vector<std::size_t>& group) {
@@ -347,21 +367,64 @@ std::vector<DetectedChange> measureChanges(const std::vector<ChangedVoxel>& voxe
     return cluster;
   };
   // First the fragments of the threshold join into clusters within the merge gap, and each is
-  // measured; splinters drop out.
+  // measured (in parallel; each result in its group's place, so the order is the same).
+  const std::vector<std::vector<std::size_t>> groups =
+      clusterVoxels(voxels, ctx.config.merge_gap_m / voxel);
+  std::vector<std::optional<DetectedChange>> measured(groups.size());
+  tbb::parallel_for(std::size_t{0}, groups.size(), [&](std::size_t i) {
+    measured[i] = measureCluster(clusterOf(voxels, groups[i]), voxels[groups[i].front()].kind, ctx);
+  });
+  // The false-alarm limit from the tail of all of them, nearly all noise. What stands far
+  // above the limit (kClearlyReal times it), and the clusters within the join gap of it (its
+  // fragments), are not noise: the tail is fitted again without them, until no more are found.
+  // In a long shaft that changes little; in a short one with many changes they are a large part
+  // of the clusters. What passes the limit narrowly stays in the tail, so that noise which
+  // passed cannot lower the limit for the next.
+  std::vector<Eigen::AlignedBox3d> extent(groups.size());
+  for (std::size_t i = 0; i < groups.size(); ++i)
+    for (std::size_t k : groups[i])
+      extent[i].extend(Eigen::Vector3d(voxels[k].v.x, voxels[k].v.y, voxels[k].v.z));
+  const double join_voxels = std::max(ctx.config.join_gap_m, ctx.config.merge_gap_m) / voxel;
+  MeasuredChanges result;
+  auto passes = [&](std::size_t i) {
+    return measured[i] && measured[i]->area_m2 >= ctx.config.min_area_m2 &&
+           measured[i]->excess_volume_m3 >= result.tail.limit_m3;
+  };
+  std::vector<bool> not_noise(groups.size(), false);
+  for (int fit = 0; fit < 4; ++fit) {
+    std::vector<double> excess;
+    for (std::size_t i = 0; i < groups.size(); ++i)
+      if (measured[i] && !not_noise[i]) excess.push_back(measured[i]->excess_volume_m3);
+    result.clusters = excess.size();
+    result.tail =
+        fitExcessTail(std::move(excess), ctx.compared_length_m, ctx.config.false_rate_per_100m);
+    if (result.tail.limit_m3 == 0) break;
+    std::vector<std::size_t> found;
+    for (std::size_t i = 0; i < groups.size(); ++i)
+      if (!not_noise[i] && passes(i) &&
+          measured[i]->excess_volume_m3 >= kClearlyReal * result.tail.limit_m3)
+        found.push_back(i);
+    if (found.empty()) break;
+    for (std::size_t f : found)
+      for (std::size_t i = 0; i < groups.size(); ++i)
+        if (!not_noise[i] && extent[i].exteriorDistance(extent[f]) <= join_voxels)
+          not_noise[i] = true;
+  }
+  // Splinters and the clusters within the noise's tail drop out.
   std::vector<ChangedVoxel> kept;
   std::vector<std::size_t> kept_from;  // per kept voxel, its change in `out`
   std::vector<DetectedChange> out;
-  for (const std::vector<std::size_t>& group :
-       clusterVoxels(voxels, ctx.config.merge_gap_m / voxel)) {
-    const ChangeKind kind = voxels[group.front()].kind;
-    const std::vector<VoxelIndex> cluster = clusterOf(voxels, group);
-    std::optional<DetectedChange> c = measureCluster(cluster, kind, ctx);
-    if (!c) continue;
-    for (const VoxelIndex& v : cluster) {
-      kept.push_back({v, kind});
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    if (!measured[i] || measured[i]->area_m2 < ctx.config.min_area_m2) continue;
+    if (!passes(i)) {
+      ++result.below_excess;
+      continue;
+    }
+    for (std::size_t k : groups[i]) {
+      kept.push_back(voxels[k]);
       kept_from.push_back(out.size());
     }
-    out.push_back(*c);
+    out.push_back(*measured[i]);
   }
   // Then changes of one kind that each stand on their own but lie within the join gap are one
   // finding (a missing bunton that a remaining guide rail cuts in two). Joining only measured
@@ -389,7 +452,8 @@ std::vector<DetectedChange> measureChanges(const std::vector<ChangedVoxel>& voxe
             [](const DetectedChange& a, const DetectedChange& b) { return a.depth_m < b.depth_m; });
   for (std::size_t i = 0; i < out.size(); ++i)
     out[i].id = static_cast<int>(i + 1);
-  return out;
+  result.changes = std::move(out);
+  return result;
 }
 
 std::vector<UncoveredArea> measureUncovered(const std::vector<ChangedVoxel>& voxels,

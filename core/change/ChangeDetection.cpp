@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <numeric>
@@ -36,6 +37,9 @@ void ChangeConfig::validate() const {
   if (!(std::isfinite(min_threshold_m) && min_threshold_m >= 0))
     bad("minimum threshold must be zero or positive");
   if (!(std::isfinite(min_area_m2) && min_area_m2 >= 0)) bad("minimum area must be >= 0 m2");
+  if (!(std::isfinite(false_rate_per_100m) && false_rate_per_100m >= 0 &&
+        false_rate_per_100m <= 100))
+    bad("false-change rate must be 0 .. 100 per 100 m");
   if (!(std::isfinite(min_uncovered_area_m2) && min_uncovered_area_m2 >= 0))
     bad("minimum uncovered area must be >= 0 m2");
   if (!(std::isfinite(merge_gap_m) && merge_gap_m >= 0 && merge_gap_m <= 5))
@@ -626,6 +630,20 @@ SlabOutput compareSlab(const Slab& slab, const TsdVolume& reference, const TsdVo
 
 }  // namespace
 
+std::string describeExcessLimit(const DetectionLimit& l) {
+  char line[256];
+  if (l.min_excess_volume_m3 > 0)
+    std::snprintf(line, sizeof line,
+                  "false-alarm limit: a change stands %.2f L or more above the threshold (area x "
+                  "excess displacement; the tail of %zu clusters); %zu cluster%s turned away",
+                  l.min_excess_volume_m3 * 1e3, l.clusters, l.below_excess,
+                  l.below_excess == 1 ? "" : "s");
+  else
+    std::snprintf(line, sizeof line, "false-alarm limit: none (%zu clusters%s)", l.clusters,
+                  l.clusters < kMinTailClusters ? ", too few for a tail" : "");
+  return line;
+}
+
 ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current,
                         const ChangeConfig& config, Progress& progress) {
   return detectChanges(reference, current, nullptr, config, progress);
@@ -722,8 +740,14 @@ ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current, co
   progress.checkCancel();
 
   std::vector<ChangedVoxel> changed, uncovered;
+  int compared_bz0 = std::numeric_limits<int>::max(),
+      compared_bz1 = std::numeric_limits<int>::min();
   for (std::size_t i = 0; i < slabs.size(); ++i) {
     SlabOutput& o = outputs[i];
+    if (o.compared_surface > 0) {
+      compared_bz0 = std::min(compared_bz0, slabs[i].bz);
+      compared_bz1 = std::max(compared_bz1, slabs[i].bz);
+    }
     changed.insert(changed.end(), o.changed.begin(), o.changed.end());
     uncovered.insert(uncovered.end(), o.uncovered.begin(), o.uncovered.end());
     const double voxel_area = voxel * voxel * voxel / reference.config().truncation_m;
@@ -740,8 +764,16 @@ ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current, co
   progress.update("measuring changes", 0);
   progress.checkCancel();
   const ShaftAxis own_axis = axis ? ShaftAxis{} : estimateShaftAxis(reference, {}, progress);
-  ClusterContext context{reference, current, offset, config, limit, axis ? *axis : own_axis};
-  set.changes = measureChanges(changed, context);
+  const double compared_length_m =
+      compared_bz1 < compared_bz0 ? 0.0 : (compared_bz1 - compared_bz0 + 1) * kBlockSide * voxel;
+  ClusterContext context{reference,        current, offset, config, limit, axis ? *axis : own_axis,
+                         compared_length_m};
+  MeasuredChanges measured = measureChanges(changed, context);
+  set.changes = std::move(measured.changes);
+  limit.clusters = measured.clusters;
+  limit.excess_scale_m3 = measured.tail.scale_m3;
+  limit.min_excess_volume_m3 = measured.tail.limit_m3;
+  limit.below_excess = measured.below_excess;
   set.uncovered = measureUncovered(uncovered, context);
   // The old wall behind a gain (and the new one behind a loss) is seen by one campaign only by
   // nature: it belongs to the change, not to a gap in the coverage.

@@ -11,6 +11,7 @@
 // the reference wall) to the nearest wall of the other campaign (docs/change-detection.md).
 
 #include <optional>
+#include <string>
 
 #include "core/change/Changes.h"
 #include "core/change/ShaftAxis.h"
@@ -29,6 +30,11 @@ struct ChangeConfig {
   // below a quarter voxel is not physical.
   double min_threshold_m = 0.005;
   double min_area_m2 = 0.02;  // smaller clusters are splinters and dropped
+  // The false-alarm limit: a change must exceed the threshold by enough volume, area x (mean
+  // displacement - threshold), that the tail of all the clusters the threshold gave (nearly all
+  // of them noise) expects at most this many clusters as large per 100 m of shaft. It adapts to
+  // how noisy and how correlated the walls are. 0: no such limit (the splinter area only).
+  double false_rate_per_100m = 0.05;
   // Areas seen by one campaign only are reported from this size on (they are not changes).
   double min_uncovered_area_m2 = 0.25;
   double merge_gap_m = 0.2;  // fragments of the threshold closer than this form one cluster
@@ -63,5 +69,10 @@ ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current,
 // reference; nullptr estimates it here.
 ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current, const ShaftAxis* axis,
                         const ChangeConfig& config, Progress& progress = NullProgress::instance());
+
+// One line for people on the false-alarm limit `limit` records (DetectionLimit::clusters ...),
+// without a newline: what a change had to reach, from how many clusters, and how many it turned
+// away.
+std::string describeExcessLimit(const DetectionLimit& limit);
 
 }  // namespace sw

@@ -44,11 +44,14 @@ struct DetectedChange {
   double mean_displacement_m = 0;  // mean |displacement|
   double area_m2 = 0;              // footprint on the wall
   double volume_m3 = 0;            // material gained or lost
-  double depth_m = 0;              // depth of the box centre below the collar (-z)
-  double bearing_deg = 0;          // of the centre about the shaft axis, clockwise from north
-  double score = 0;                // 0 .. 1, how far the change stands above the detection limit
-  std::size_t voxels = 0;          // changed voxels
-  double z_min = 0, z_max = 0;     // world z range of the changed voxels
+  // area x (mean displacement - threshold): the volume by which the change stands out of the
+  // noise, which the false-alarm limit tests (DetectionLimit::min_excess_volume_m3).
+  double excess_volume_m3 = 0;
+  double depth_m = 0;           // depth of the box centre below the collar (-z)
+  double bearing_deg = 0;       // of the centre about the shaft axis, clockwise from north
+  double score = 0;             // 0 .. 1, how far the change stands above the detection limit
+  std::size_t voxels = 0;       // changed voxels
+  double z_min = 0, z_max = 0;  // world z range of the changed voxels
 };
 
 // An area where one campaign saw the wall and the other saw nothing: never a change.
@@ -77,6 +80,12 @@ struct DetectionLimit {
   // The largest lateral shift between the volumes taken out of the wall difference before the
   // comparison (a metre of shaft at a time; 0 when none could be measured).
   double lateral_shift_max_m = 0;
+  // The false-alarm limit on a change's excess volume, area x (mean displacement - threshold),
+  // from the tail of every cluster the threshold gave (ChangeConfig::false_rate_per_100m).
+  std::size_t clusters = 0;         // clusters measured: the population of the tail
+  double excess_scale_m3 = 0;       // the scale of its exponential tail (0: not fitted)
+  double min_excess_volume_m3 = 0;  // the limit a change must reach (0: none)
+  std::size_t below_excess = 0;     // clusters above the splinter area that it turned away
 };
 
 struct CoverageSummary {

@@ -52,6 +52,7 @@ json changeJson(const DetectedChange& c) {
             {"mean_displacement_m", c.mean_displacement_m},
             {"area_m2", c.area_m2},
             {"volume_m3", c.volume_m3},
+            {"excess_volume_m3", c.excess_volume_m3},
             {"depth_m", c.depth_m},
             {"bearing_deg", c.bearing_deg},
             {"score", c.score},
@@ -226,12 +227,21 @@ class ChangesReader {
     const json& fixed = r_.member(j, "fixed", prefix + "fixed");
     if (!fixed.is_boolean()) r_.fail(prefix + "fixed", "must be true or false");
     d.fixed = fixed.get<bool>();
-    d.samples = static_cast<std::size_t>(integer(r_.member(j, "samples", prefix + "samples"),
-                                                 prefix + "samples", 0,
-                                                 std::numeric_limits<std::int64_t>::max()));
+    auto count = [&](const char* key) {
+      return static_cast<std::size_t>(integer(r_.member(j, key, prefix + key), prefix + key, 0,
+                                              std::numeric_limits<std::int64_t>::max()));
+    };
+    d.samples = count("samples");
     // Optional (written since 2026-12): absent in older files.
     if (j.contains("lateral_shift_max_m"))
       d.lateral_shift_max_m = nonNegative(j, "lateral_shift_max_m", prefix);
+    // Optional (written since 2026-12-23): the false-alarm limit from the clusters' tail.
+    if (j.contains("clusters")) d.clusters = count("clusters");
+    if (j.contains("excess_scale_m3"))
+      d.excess_scale_m3 = nonNegative(j, "excess_scale_m3", prefix);
+    if (j.contains("min_excess_volume_m3"))
+      d.min_excess_volume_m3 = nonNegative(j, "min_excess_volume_m3", prefix);
+    if (j.contains("below_excess")) d.below_excess = count("below_excess");
     return d;
   }
 
@@ -252,6 +262,8 @@ class ChangesReader {
     d.bearing_deg = bearing(c, p);
     d.score = number(c, "score", p);
     if (!(d.score >= 0 && d.score <= 1)) r_.fail(p + "score", "must be in [0, 1]");
+    // Optional (written since 2026-12-23).
+    if (c.contains("excess_volume_m3")) d.excess_volume_m3 = number(c, "excess_volume_m3", p);
     if (const auto it = c.find("voxels"); it != c.end())
       d.voxels = static_cast<std::size_t>(
           integer(*it, p + "voxels", 0, std::numeric_limits<std::int64_t>::max()));
@@ -280,6 +292,7 @@ json changeConfigJson(const ChangeConfig& c) {
           {"registration_m", optionalNumber(c.registration_m)},
           {"min_threshold_m", c.min_threshold_m},
           {"min_area_m2", c.min_area_m2},
+          {"false_rate_per_100m", c.false_rate_per_100m},
           {"min_uncovered_area_m2", c.min_uncovered_area_m2},
           {"merge_gap_m", c.merge_gap_m},
           {"join_gap_m", c.join_gap_m},
@@ -318,7 +331,11 @@ json changesToJson(const ChangeSet& set, const ChangeConfig& config,
                 {"threshold_m", l.threshold_m},
                 {"fixed", l.fixed},
                 {"samples", l.samples},
-                {"lateral_shift_max_m", l.lateral_shift_max_m}}},
+                {"lateral_shift_max_m", l.lateral_shift_max_m},
+                {"clusters", l.clusters},
+                {"excess_scale_m3", l.excess_scale_m3},
+                {"min_excess_volume_m3", l.min_excess_volume_m3},
+                {"below_excess", l.below_excess}}},
               {"coverage",
                {{"compared_m2", cov.compared_m2},
                 {"reference_only_m2", cov.reference_only_m2},

@@ -8,6 +8,9 @@ void appendChangeOptions(std::vector<OptionSpec>& options) {
   options.push_back({"--registration", "M",
                      "registration error for the level of detection, metres (default: measured)"});
   options.push_back({"--min-area", "M2", "smallest change reported, square metres (0.02)"});
+  options.push_back({"--false-rate", "N",
+                     "false changes from noise allowed per 100 m of shaft, expected (0.05; 0: "
+                     "no such limit)"});
   options.push_back(
       {"--merge-gap", "M", "fragments closer than this form one change, metres (0.2)"});
   options.push_back(
@@ -19,6 +22,7 @@ ChangeConfig changeConfigFrom(const Args& a) {
   if (a.value("--threshold")) c.threshold_m = a.number("--threshold", 0, 1e-4, 1.0);
   if (a.value("--registration")) c.registration_m = a.number("--registration", 0, 0.0, 1.0);
   c.min_area_m2 = a.number("--min-area", c.min_area_m2, 0.0, 100.0);
+  c.false_rate_per_100m = a.number("--false-rate", c.false_rate_per_100m, 0.0, 100.0);
   c.merge_gap_m = a.number("--merge-gap", c.merge_gap_m, 0.0, 5.0);
   c.join_gap_m = a.number("--join-gap", c.join_gap_m, 0.0, 5.0);
   return c;
@@ -34,6 +38,7 @@ void printChangeSummary(std::FILE* to, const ChangeSet& set) {
                l.registration_source.c_str());
   std::fprintf(to, "  seen by one campaign only: %.0f m2 reference, %.0f m2 current (%zu areas)\n",
                set.coverage.reference_only_m2, set.coverage.current_only_m2, set.uncovered.size());
+  std::fprintf(to, "  %s\n", describeExcessLimit(l).c_str());
   std::fprintf(to, "  %zu change%s\n", set.changes.size(), set.changes.size() == 1 ? "" : "s");
   for (const DetectedChange& c : set.changes)
     std::fprintf(to,

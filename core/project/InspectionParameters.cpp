@@ -145,6 +145,7 @@ void applyInspectionParameters(const json& parameters, InspectionConfig& config)
   r.optionalNumber("registration_m", c.registration_m, 0, false, 1.0);
   r.number("min_threshold_m", c.min_threshold_m, 0, kInf, false, true, " m");
   r.number("min_area_m2", c.min_area_m2, 0, kInf, false, true, " m2");
+  r.number("false_rate_per_100m", c.false_rate_per_100m, 0, 100, false, false);
   r.number("min_uncovered_area_m2", c.min_uncovered_area_m2, 0, kInf, false, true, " m2");
   r.number("merge_gap_m", c.merge_gap_m, 0, 5, false, false, " m");
   r.number("join_gap_m", c.join_gap_m, 0, 5, false, false, " m");

@@ -128,5 +128,45 @@ TEST(ChangeDetection, ChangesOfOneKindWithinTheJoinGapAreOneFinding) {
   EXPECT_EQ(score.fp, 0u);
 }
 
+// Sparse scans (a frame every metre, 200 x 60 points a frame, as the deep1000 preset has) fuse
+// into noisier walls whose noise is correlated over larger patches: about one noise cluster in
+// 2 m of shaft then passes the threshold and the splinter area (17 on these 30 m). The
+// false-alarm limit, fitted to the tail of all the clusters' excess volumes, turns them away and
+// keeps the real changes.
+TEST(ChangeDetection, SparseScansGiveNoFalseChangeFromTheNoiseTail) {
+  sim::SimConfig config = sim::presetConfig("demo", 5);
+  config.preset = "demo-sparse";
+  config.shaft_length_m = 30;
+  config.frame_spacing_m = 1.0;
+  config.points_azimuth_count = 200;
+  config.points_elevation_count = 60;
+  config.points_elevation_max_deg = 60;
+  sim::ChangeSpec bulge;
+  bulge.type = sim::ChangeType::Bulge;
+  bulge.depth_m = 12.0;
+  bulge.bearing_deg = 300;
+  bulge.width_m = bulge.height_m = 0.5;
+  bulge.displacement_m = 0.06;
+  sim::ChangeSpec spall = bulge;
+  spall.type = sim::ChangeType::Spall;
+  spall.depth_m = 22.0;
+  spall.bearing_deg = 200;
+  spall.width_m = spall.height_m = 0.4;
+  spall.displacement_m = 0.05;
+  config.changes = {bulge, spall};
+  const test::ComparedScene scene =
+      test::simulateAndCompare(config, "demo shaft, sparse scans, two changes");
+  const test::ScoreReport score =
+      test::scoreChanges(scene.changes.changes, scene.truth.changes, test::issueFilter());
+  SCOPED_TRACE(test::describe(score));
+  EXPECT_EQ(score.tp, 2u);
+  EXPECT_EQ(score.fp, 0u);
+  const DetectionLimit& limit = scene.changes.limit;
+  EXPECT_GT(limit.clusters, 200u);
+  EXPECT_GT(limit.min_excess_volume_m3, 0.0);
+  // What the splinter area alone would have reported as changes.
+  EXPECT_GE(limit.below_excess, 8u) << describeExcessLimit(limit);
+}
+
 }  // namespace
 }  // namespace sw

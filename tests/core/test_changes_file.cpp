@@ -30,6 +30,10 @@ ChangeSet sampleSet() {
   s.limit.fixed = false;
   s.limit.samples = 123457;
   s.limit.lateral_shift_max_m = 0.0043;
+  s.limit.clusters = 28231;
+  s.limit.excess_scale_m3 = 4.7e-5 / 3;
+  s.limit.min_excess_volume_m3 = 5.0e-4 / 7;
+  s.limit.below_excess = 348;
   s.coverage = {412.25 / 3, 1e-17, 2.0 / 3};
   s.z_min = -121.87654321;
   s.z_max = -0.1 - 0.2;
@@ -47,6 +51,7 @@ ChangeSet sampleSet() {
   a.depth_m = 20.000000000000004;
   a.bearing_deg = 359.99999999999994;
   a.score = 0.93;
+  a.excess_volume_m3 = -0.4 * 0.002 / 3;  // below the threshold on average: negative
   a.voxels = 4321;
   a.z_min = -20.5;
   a.z_max = -19.5;
@@ -126,6 +131,10 @@ TEST(ChangesFile, RoundTripKeepsEveryFieldExactly) {
   EXPECT_FALSE(l.fixed);
   EXPECT_EQ(l.samples, 123457u);
   EXPECT_EQ(l.lateral_shift_max_m, in.limit.lateral_shift_max_m);
+  EXPECT_EQ(l.clusters, 28231u);
+  EXPECT_EQ(l.excess_scale_m3, in.limit.excess_scale_m3);
+  EXPECT_EQ(l.min_excess_volume_m3, in.limit.min_excess_volume_m3);
+  EXPECT_EQ(l.below_excess, 348u);
   EXPECT_EQ(out.set.coverage.compared_m2, in.coverage.compared_m2);
   EXPECT_EQ(out.set.coverage.reference_only_m2, 1e-17);
   EXPECT_EQ(out.set.coverage.current_only_m2, in.coverage.current_only_m2);
@@ -147,6 +156,7 @@ TEST(ChangesFile, RoundTripKeepsEveryFieldExactly) {
     EXPECT_EQ(b.depth_m, a.depth_m);
     EXPECT_EQ(b.bearing_deg, a.bearing_deg);
     EXPECT_EQ(b.score, a.score);
+    EXPECT_EQ(b.excess_volume_m3, a.excess_volume_m3);
     EXPECT_EQ(b.voxels, a.voxels);
     EXPECT_EQ(b.z_min, a.z_min);
     EXPECT_EQ(b.z_max, a.z_max);
@@ -170,6 +180,7 @@ TEST(ChangesFile, RoundTripKeepsEveryFieldExactly) {
   const ChangeConfig defaults;
   EXPECT_EQ(p.at("min_threshold_m").get<double>(), defaults.min_threshold_m);
   EXPECT_EQ(p.at("min_area_m2").get<double>(), 0.05);
+  EXPECT_EQ(p.at("false_rate_per_100m").get<double>(), defaults.false_rate_per_100m);
   EXPECT_EQ(p.at("min_uncovered_area_m2").get<double>(), defaults.min_uncovered_area_m2);
   EXPECT_EQ(p.at("merge_gap_m").get<double>(), defaults.merge_gap_m);
   EXPECT_EQ(p.at("join_gap_m").get<double>(), defaults.join_gap_m);
@@ -181,7 +192,7 @@ TEST(ChangesFile, RoundTripKeepsEveryFieldExactly) {
   EXPECT_EQ(p.at("min_weight_ratio").get<double>(), defaults.min_weight_ratio);
   EXPECT_EQ(p.at("min_typical_weight").get<double>(), defaults.min_typical_weight);
   EXPECT_EQ(p.at("voxel_m").get<double>(), 0.02);
-  EXPECT_EQ(p.size(), 15u);
+  EXPECT_EQ(p.size(), 16u);
 }
 
 TEST(ChangesFile, SameSetGivesSameBytesAndRewritingIsStable) {
@@ -213,9 +224,12 @@ TEST(ChangesFile, WritesTheKeysDesignMdFixes) {
   EXPECT_EQ(c.at("axes").size(), 3u);
   EXPECT_EQ(c.at("axes").at(1).at(0).get<double>(), -std::sin(0.3));  // rows are the axes
   EXPECT_EQ(doc.at("z_range"), json::array({-121.87654321, -0.1 - 0.2}));
-  // Nine keys of the contract and the optional lateral_shift_max_m.
-  EXPECT_EQ(doc.at("detection_limit").size(), 10u);
-  EXPECT_TRUE(doc.at("detection_limit").contains("lateral_shift_max_m"));
+  // Nine keys of the contract and the optional lateral_shift_max_m and false-alarm limit.
+  EXPECT_EQ(doc.at("detection_limit").size(), 14u);
+  for (const char* key : {"lateral_shift_max_m", "clusters", "excess_scale_m3",
+                          "min_excess_volume_m3", "below_excess"})
+    EXPECT_TRUE(doc.at("detection_limit").contains(key)) << key;
+  EXPECT_TRUE(c.contains("excess_volume_m3"));
   EXPECT_EQ(doc.at("not_covered").at(0).at("seen_by"), "current");
 }
 
@@ -325,6 +339,13 @@ TEST(ChangesFile, RefusesEveryBreakOfTheContractNamingTheKey) {
        "changes[0].score: must be in [0, 1]"},
       {"score missing", [](json& d) { d["changes"][0].erase("score"); },
        "changes[0].score: missing key \"score\""},
+      {"excess volume a string", [](json& d) { d["changes"][0]["excess_volume_m3"] = "big"; },
+       "changes[0].excess_volume_m3: must be a number"},
+      {"false-alarm limit negative",
+       [](json& d) { d["detection_limit"]["min_excess_volume_m3"] = -1e-4; },
+       "detection_limit.min_excess_volume_m3: must not be negative"},
+      {"cluster count fractional", [](json& d) { d["detection_limit"]["clusters"] = 2.5; },
+       "detection_limit.clusters: must be an integer in [0, 9223372036854775807], not 2.5"},
       {"bearing 360", [](json& d) { d["changes"][0]["bearing_deg"] = 360.0; },
        "changes[0].bearing_deg: must be in [0, 360)"},
       {"displacement negative", [](json& d) { d["changes"][0]["max_displacement_m"] = -0.01; },

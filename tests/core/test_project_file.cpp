@@ -31,6 +31,7 @@ InspectionConfig sampleConfig() {
   c.change.min_area_m2 = 0.05;
   c.change.merge_gap_m = 0.35;
   c.change.join_gap_m = 0.8;
+  c.change.false_rate_per_100m = 0.25;
   c.change.opening_px = 2;
   c.change.min_weight = 6;
   c.align.fuse.volume.voxel_size_m = 0.03;
@@ -435,7 +436,7 @@ TEST(ProjectFile, InfoDescribesAndChecksAProject) {
 TEST(InspectionParameters, RoundTripThroughInspectionConfig) {
   const InspectionConfig in = sampleConfig();
   const json p = inspectionParameters(in);
-  EXPECT_EQ(p.size(), 19u);
+  EXPECT_EQ(p.size(), 20u);
   EXPECT_EQ(p.at("projection"), "cylindrical");
   EXPECT_EQ(p.at("registration_m"), nullptr);
 
@@ -446,6 +447,7 @@ TEST(InspectionParameters, RoundTripThroughInspectionConfig) {
   EXPECT_EQ(out.change.min_area_m2, 0.05);
   EXPECT_EQ(out.change.merge_gap_m, 0.35);
   EXPECT_EQ(out.change.join_gap_m, 0.8);
+  EXPECT_EQ(out.change.false_rate_per_100m, 0.25);
   EXPECT_EQ(out.change.opening_px, 2);
   EXPECT_EQ(out.change.min_weight, 6);
   EXPECT_EQ(out.align.fuse.volume.voxel_size_m, 0.03);

@@ -4,10 +4,9 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "core/tsd/VolumeFile.h"
-
 #include "core/campaign/Campaign.h"
 #include "core/sim/Simulator.h"
+#include "core/tsd/VolumeFile.h"
 #include "support/TestSupport.h"
 
 namespace sw::test {
@@ -42,18 +41,21 @@ ComparedScene simulateAndCompare(
   }
   out.changes = detectChanges(reference, aligned, change);
   const DetectionLimit& l = out.changes.limit;
-  std::printf("%s: fused in %.1f s, compared in %.1f s; noise %.1f mm, LoD %.1f mm, threshold "
-              "%.1f mm; %zu changes, %zu uncovered areas\n",
-              label.c_str(), out.fuse_seconds, out.changes.seconds, l.surface_noise_m * 1e3,
-              l.lod95_m * 1e3, l.threshold_m * 1e3, out.changes.changes.size(),
-              out.changes.uncovered.size());
+  std::printf(
+      "%s: fused in %.1f s, compared in %.1f s; noise %.1f mm, LoD %.1f mm, threshold "
+      "%.1f mm; %zu changes, %zu uncovered areas\n",
+      label.c_str(), out.fuse_seconds, out.changes.seconds, l.surface_noise_m * 1e3,
+      l.lod95_m * 1e3, l.threshold_m * 1e3, out.changes.changes.size(),
+      out.changes.uncovered.size());
+  std::printf("  %s\n", describeExcessLimit(l).c_str());
   for (const DetectedChange& c : out.changes.changes)
-    std::printf("  #%d %s at (%.2f %.2f %.2f) depth %.2f bearing %.0f: extent %.2f %.2f %.2f, "
-                "max %.1f mm mean %.1f mm, area %.3f m2, score %.2f, %zu voxels\n",
-                c.id, toString(c.kind), c.box.center.x(), c.box.center.y(), c.box.center.z(),
-                c.depth_m, c.bearing_deg, c.box.extent.x(), c.box.extent.y(), c.box.extent.z(),
-                c.max_displacement_m * 1e3, c.mean_displacement_m * 1e3, c.area_m2, c.score,
-                c.voxels);
+    std::printf(
+        "  #%d %s at (%.2f %.2f %.2f) depth %.2f bearing %.0f: extent %.2f %.2f %.2f, "
+        "max %.1f mm mean %.1f mm, area %.3f m2, excess %.2f L, score %.2f, %zu voxels\n",
+        c.id, toString(c.kind), c.box.center.x(), c.box.center.y(), c.box.center.z(), c.depth_m,
+        c.bearing_deg, c.box.extent.x(), c.box.extent.y(), c.box.extent.z(),
+        c.max_displacement_m * 1e3, c.mean_displacement_m * 1e3, c.area_m2,
+        c.excess_volume_m3 * 1e3, c.score, c.voxels);
   for (const sim::TruthChange& t : out.truth.changes)
     std::printf("  truth %s %s at (%.2f %.2f %.2f): extent %.2f %.2f %.2f, %.1f mm\n",
                 t.kind.c_str(), t.type.c_str(), t.ref_box.center.x(), t.ref_box.center.y(),

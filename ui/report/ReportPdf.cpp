@@ -549,6 +549,9 @@ class Writer {
          ParameterLabel::Millimetres, nullptr},
         {"min_area_m2", QT_TRANSLATE_NOOP("sw::ui::ReportPdf", "Smallest change"),
          ParameterLabel::SquareMetres, nullptr},
+        {"false_rate_per_100m",
+         QT_TRANSLATE_NOOP("sw::ui::ReportPdf", "False changes allowed per 100 m"),
+         ParameterLabel::Plain, nullptr},
         {"merge_gap_m", QT_TRANSLATE_NOOP("sw::ui::ReportPdf", "Merge gap"),
          ParameterLabel::Millimetres, nullptr},
         {"join_gap_m", QT_TRANSLATE_NOOP("sw::ui::ReportPdf", "Join gap"),
@@ -832,6 +835,14 @@ class Writer {
            {}},
           {ReportPdf::tr("Systematic offset"), millimetres(l.bias_m, 1), {}},
       };
+      if (l.min_excess_volume_m3 > 0)
+        rows.push_back(
+            {ReportPdf::tr("False-alarm limit"),
+             ReportPdf::tr("%1 L above the threshold (area × excess displacement), from the "
+                           "tail of %2 clusters; %3 turned away")
+                 .arg(num(l.min_excess_volume_m3 * 1e3, 2), count(l.clusters),
+                      count(l.below_excess)),
+             {}});
       if (m_d.changes.has_coverage) {
         const CoverageSummary& cov = m_d.changes.set.coverage;
         rows.push_back({ReportPdf::tr("Wall compared"),
