@@ -395,10 +395,14 @@ MeasuredChanges measureChanges(const std::vector<ChangedVoxel>& voxels, const Cl
     std::vector<double> excess;
     for (std::size_t i = 0; i < groups.size(); ++i)
       if (measured[i] && !not_noise[i]) excess.push_back(measured[i]->excess_volume_m3);
-    result.clusters = excess.size();
-    result.tail =
+    const std::size_t clusters = excess.size();
+    const ExcessTail tail =
         fitExcessTail(std::move(excess), ctx.compared_length_m, ctx.config.false_rate_per_100m);
-    if (result.tail.limit_m3 == 0) break;
+    // A refit left with too few clusters for a tail keeps the fit before it.
+    if (tail.limit_m3 == 0 && fit > 0) break;
+    result.clusters = clusters;
+    result.tail = tail;
+    if (tail.limit_m3 == 0) break;
     std::vector<std::size_t> found;
     for (std::size_t i = 0; i < groups.size(); ++i)
       if (!not_noise[i] && passes(i) &&
