@@ -102,28 +102,51 @@ std::vector<Eigen::Vector3d> clusterSurface(const TsdVolume& volume, const Eigen
 }
 
 // Every zero crossing of `volume` on the voxel edges inside the box [lo, hi] (reference lattice,
-// inclusive), world frame.
+// inclusive), world frame. The box is walked block by block and the blocks `volume` lacks are
+// passed whole: the box is padded by the displacement search radius, so most of it is the
+// shaft's empty inside.
 std::vector<Eigen::Vector3f> surfaceInBox(const TsdVolume& volume, const Eigen::Vector3i& offset,
                                           const Eigen::Vector3i& lo, const Eigen::Vector3i& hi,
                                           const Eigen::Vector3d& reference_origin, double voxel,
                                           int min_weight) {
-  auto value = [&](int x, int y, int z) {
-    const Voxel v = volume.voxel({x - offset.x(), y - offset.y(), z - offset.z()});
-    return v.weight >= min_weight ? v.tsd() : kNaN;
-  };
+  // In `volume`'s own lattice from here on.
+  const VoxelIndex lo_v{lo.x() - offset.x(), lo.y() - offset.y(), lo.z() - offset.z()};
+  const VoxelIndex hi_v{hi.x() - offset.x(), hi.y() - offset.y(), hi.z() - offset.z()};
+  const BlockIndex b0 = blockOf(lo_v), b1 = blockOf(hi_v);
+  auto value = [&](const Voxel& v) { return v.weight >= min_weight ? v.tsd() : kNaN; };
   std::vector<Eigen::Vector3f> out;
-  for (int z = lo.z(); z <= hi.z(); ++z)
-    for (int y = lo.y(); y <= hi.y(); ++y)
-      for (int x = lo.x(); x <= hi.x(); ++x) {
-        const float a = value(x, y, z);
-        if (std::isnan(a)) continue;
-        for (int axis = 0; axis < 3; ++axis) {
-          const float b = value(x + (axis == 0), y + (axis == 1), z + (axis == 2));
-          if (std::isnan(b) || (a > 0) == (b > 0)) continue;
-          Eigen::Vector3d p(x, y, z);
-          p[axis] += static_cast<double>(a / (a - b));
-          out.push_back((reference_origin + voxel * p).cast<float>());
-        }
+  for (int bz = b0.z; bz <= b1.z; ++bz)
+    for (int by = b0.y; by <= b1.y; ++by)
+      for (int bx = b0.x; bx <= b1.x; ++bx) {
+        const BlockIndex b{bx, by, bz};
+        const VoxelBlock* block = inPackableRange(b) ? volume.findBlock(b) : nullptr;
+        if (block == nullptr) continue;
+        const VoxelIndex first = firstVoxel(b);
+        const int x0 = std::max(lo_v.x, first.x), x1 = std::min(hi_v.x, first.x + kBlockSide - 1);
+        const int y0 = std::max(lo_v.y, first.y), y1 = std::min(hi_v.y, first.y + kBlockSide - 1);
+        const int z0 = std::max(lo_v.z, first.z), z1 = std::min(hi_v.z, first.z + kBlockSide - 1);
+        for (int z = z0; z <= z1; ++z)
+          for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) {
+              const VoxelIndex v{x, y, z};
+              const int k = offsetInBlock(v);
+              const float a = value((*block)[static_cast<std::size_t>(k)]);
+              if (std::isnan(a)) continue;
+              const int along[3] = {x - first.x, y - first.y, z - first.z};
+              for (int axis = 0; axis < 3; ++axis) {
+                constexpr int kStride[3] = {1, kBlockSide, kBlockSide * kBlockSide};
+                // The neighbour is in this block unless v lies on its far face.
+                const Voxel next =
+                    along[axis] + 1 < kBlockSide
+                        ? (*block)[static_cast<std::size_t>(k + kStride[axis])]
+                        : volume.voxel({x + (axis == 0), y + (axis == 1), z + (axis == 2)});
+                const float c = value(next);
+                if (std::isnan(c) || (a > 0) == (c > 0)) continue;
+                Eigen::Vector3d p(x + offset.x(), y + offset.y(), z + offset.z());
+                p[axis] += static_cast<double>(a / (a - c));
+                out.push_back((reference_origin + voxel * p).cast<float>());
+              }
+            }
       }
   return out;
 }

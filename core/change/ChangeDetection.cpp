@@ -74,6 +74,8 @@ constexpr double kLateralBandM = 1.0;
 // The least spread of the walls' normals (the smaller eigenvalue of their 2 x 2 second moment;
 // 0.5 for a full circle) with which a shift is told apart from a bias.
 constexpr double kMinNormalSpread = 0.1;
+// Where the robust fit of a lateral shift stops: a step smaller than this (metres).
+constexpr double kShiftConvergedM = 1e-5;
 // The least slope of a wall against the slice plane that a slice compares: sin(30 deg).
 constexpr float kMinWallSlope = 0.5f;
 
@@ -510,7 +512,10 @@ LateralShift fitLateralShift(const std::vector<const NormalSamples*>& parts) {
     if (Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(normals / weights).eigenvalues()[0] <
         kMinNormalSpread)
       return {};
+    const Eigen::Vector3d previous = params;
     params = a.ldlt().solve(b);
+    // Converged to well below anything a voxel lattice shows.
+    if ((params - previous).cwiseAbs().maxCoeff() < kShiftConvergedM) break;
   }
   return {static_cast<float>(params[1]), static_cast<float>(params[2])};
 }

@@ -1,7 +1,12 @@
 // shaftwatch diff REFERENCE CURRENT --out changes.json [--threshold M] [--registration M]
 //                 [--min-area M2] [--voxel M] [--projection NAME]
+#include <tbb/parallel_invoke.h>
+
 #include <cstdio>
+#include <exception>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "core/campaign/Campaign.h"
 #include "core/change/ChangeDetection.h"
@@ -32,6 +37,40 @@ TsdVolume volumeOf(const std::filesystem::path& path, const FuseConfig& fuse,
   return fuseCampaign(campaign, config, progress).volume;
 }
 
+// Both volumes. Two volume files are read side by side, the current one quietly; a campaign for
+// the current is fused on the reference's lattice, so it must wait for the reference.
+std::pair<TsdVolume, TsdVolume> volumesOf(const std::filesystem::path& reference_path,
+                                          const std::filesystem::path& current_path,
+                                          const FuseConfig& fuse, Progress& progress) {
+  if (!looksLikeVolumeFile(reference_path) || !looksLikeVolumeFile(current_path)) {
+    TsdVolume reference = volumeOf(reference_path, fuse, std::nullopt, progress);
+    TsdVolume current = volumeOf(current_path, fuse, reference.origin(), progress);
+    return {std::move(reference), std::move(current)};
+  }
+  std::optional<TsdVolume> reference, current;
+  // The reference's error first when both files are bad, whichever thread fails first.
+  std::exception_ptr reference_error, current_error;
+  QuietProgress quiet(progress);
+  tbb::parallel_invoke(
+      [&] {
+        try {
+          reference = loadVolume(reference_path, progress).volume;
+        } catch (...) {
+          reference_error = std::current_exception();
+        }
+      },
+      [&] {
+        try {
+          current = loadVolume(current_path, quiet).volume;
+        } catch (...) {
+          current_error = std::current_exception();
+        }
+      });
+  if (reference_error) std::rethrow_exception(reference_error);
+  if (current_error) std::rethrow_exception(current_error);
+  return {std::move(*reference), std::move(*current)};
+}
+
 }  // namespace
 
 int runDiff(const std::vector<std::string>& args, Progress& progress) {
@@ -51,8 +90,7 @@ int runDiff(const std::vector<std::string>& args, Progress& progress) {
   fuse.projection = projectionOption(a);
   fuse.volume = voxelOption(a);
 
-  const TsdVolume reference = volumeOf(reference_path, fuse, std::nullopt, progress);
-  const TsdVolume current = volumeOf(current_path, fuse, reference.origin(), progress);
+  const auto [reference, current] = volumesOf(reference_path, current_path, fuse, progress);
   if (reference.blockCount() == 0)
     throw InputError(displayName(reference_path), "has no observed surface to compare");
   if (current.blockCount() == 0)

@@ -28,6 +28,18 @@ class NullProgress final : public Progress {
   static NullProgress& instance();
 };
 
+// Forwards cancellation to `inner` but none of the updates: for work that runs beside other work
+// that reports to `inner`.
+class QuietProgress final : public Progress {
+ public:
+  explicit QuietProgress(const Progress& inner) : inner_(inner) {}
+  void update(std::string_view, double) override {}
+  bool isCancelRequested() const override { return inner_.isCancelRequested(); }
+
+ private:
+  const Progress& inner_;
+};
+
 // Counts finished units of work from any thread and reports each whole percent once.
 class ProgressCounter {
  public:

@@ -7,6 +7,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "support/TestSupport.h"
 
@@ -155,6 +156,32 @@ TEST_F(InspectCli, DiffRefusesVolumesOfDifferentVoxelSizes) {
   EXPECT_TRUE(contains(r.err, "coarse.swvol")) << r.err;
   EXPECT_TRUE(contains(r.err, "differs from the reference's")) << r.err;
   EXPECT_FALSE(fs::exists(path("x.json")));
+}
+
+// The two volume files are read side by side; whichever read fails first, a damaged reference
+// is reported as the reference, and a damaged current as the current, with nothing written.
+TEST_F(InspectCli, DiffNamesTheDamagedVolume) {
+  ASSERT_EQ(inspected_.status, 0) << inspected_.err;
+  const fs::path good_ref = out() / "volumes" / "reference.swvol";
+  const fs::path good_cur = out() / "volumes" / "current.swvol";
+  const fs::path bad_ref = path("damaged-reference.swvol"), bad_cur = path("damaged-current.swvol");
+  for (const auto& [from, to] : {std::pair{good_ref, bad_ref}, std::pair{good_cur, bad_cur}}) {
+    std::string bytes = test::readFile(from);
+    bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x5a);
+    test::writeFile(to, bytes);
+  }
+  auto diff = [&](const fs::path& reference, const fs::path& current) {
+    return runCommand(exe() + " diff --quiet " + reference.string() + " " + current.string() +
+                      " --out " + path("damaged.json").string());
+  };
+  const CommandResult both = diff(bad_ref, bad_cur);
+  EXPECT_EQ(both.status, 2);
+  EXPECT_TRUE(contains(both.err, "damaged-reference.swvol")) << both.err;
+  EXPECT_TRUE(contains(both.err, "checksum mismatch")) << both.err;
+  const CommandResult current_only = diff(good_ref, bad_cur);
+  EXPECT_EQ(current_only.status, 2);
+  EXPECT_TRUE(contains(current_only.err, "damaged-current.swvol")) << current_only.err;
+  EXPECT_FALSE(fs::exists(path("damaged.json")));
 }
 
 }  // namespace
