@@ -192,6 +192,97 @@ double footprintArea(const std::vector<Eigen::Vector3d>& points, const Box3& box
   return static_cast<double>(cells.size()) * cell * cell;
 }
 
+// How near a small fragment must lie to the fragments that place a change's box to place it too
+// (boxVoxels), metres: less than half the merge gap. The edge fragments of the simulated bulges
+// lie 4 to 13 cm from the bulge; the noise splinter that rect60 joins to a bulge in a corner
+// lies 19 cm away.
+constexpr double kEdgeGapM = 0.08;
+
+// The voxels of a cluster that place its box: those of its fragments (the 26-connected parts
+// that the merge gap joined into it) that are not splinters on their own, and the small
+// fragments at their edge. A splinter of noise beside a change joins it within the gap and adds
+// to its area and displacement, but in the box it would stretch the change by the gap and move
+// its centre (by 14 cm on a 0.4 m bulge in a corner of rect60). Empty when every voxel places
+// it: one fragment, or none that reaches the splinter area on its own (a change that the noise
+// broke into pieces).
+std::unordered_set<VoxelIndex, VoxelHash> boxVoxels(
+    const std::vector<VoxelIndex>& cluster, const std::unordered_set<VoxelIndex, VoxelHash>& in,
+    double voxel, double min_area_m2) {
+  std::unordered_set<VoxelIndex, VoxelHash> seen;
+  std::vector<std::vector<VoxelIndex>> fragments;
+  for (const VoxelIndex& seed : cluster) {
+    if (!seen.insert(seed).second) continue;
+    std::vector<VoxelIndex>& fragment = fragments.emplace_back();
+    std::vector<VoxelIndex> stack{seed};
+    while (!stack.empty()) {
+      const VoxelIndex v = stack.back();
+      stack.pop_back();
+      fragment.push_back(v);
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const VoxelIndex u{v.x + dx, v.y + dy, v.z + dz};
+            if (in.count(u) != 0 && seen.insert(u).second) stack.push_back(u);
+          }
+    }
+  }
+  std::unordered_set<VoxelIndex, VoxelHash> kept;
+  if (fragments.size() == 1) return kept;
+  std::vector<bool> placing(fragments.size(), false);
+  for (std::size_t i = 0; i < fragments.size(); ++i) {
+    std::vector<Eigen::Vector3d> centres;
+    centres.reserve(fragments[i].size());
+    for (const VoxelIndex& v : fragments[i])
+      centres.emplace_back(voxel * v.x, voxel * v.y, voxel * v.z);
+    if (footprintArea(centres, pcaBox(centres), voxel) >= min_area_m2) {
+      placing[i] = true;
+      kept.insert(fragments[i].begin(), fragments[i].end());
+    }
+  }
+  if (kept.empty()) return kept;
+  // The change's own edge, broken off by the noise where the displacement tapers below the
+  // threshold, lies close to it: a small fragment within kEdgeGapM of the fragments that
+  // place the box places it too, and so on outwards.
+  const int r = std::max(1, static_cast<int>(std::lround(kEdgeGapM / voxel)));
+  auto touches = [&](const std::vector<VoxelIndex>& fragment) {
+    for (const VoxelIndex& v : fragment)
+      for (int dz = -r; dz <= r; ++dz)
+        for (int dy = -r; dy <= r; ++dy)
+          for (int dx = -r; dx <= r; ++dx)
+            if (dx * dx + dy * dy + dz * dz <= r * r &&
+                kept.count({v.x + dx, v.y + dy, v.z + dz}) != 0)
+              return true;
+    return false;
+  };
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (std::size_t i = 0; i < fragments.size(); ++i)
+      if (!placing[i] && touches(fragments[i])) {
+        placing[i] = grew = true;
+        kept.insert(fragments[i].begin(), fragments[i].end());
+      }
+  }
+  if (kept.size() == cluster.size()) kept.clear();
+  return kept;
+}
+
+// Whether a surface point found at the edges of the cluster's voxels lies at one of `voxels`
+// (reference lattice; empty: all of them).
+bool atVoxels(const Eigen::Vector3d& p_world,
+              const std::unordered_set<VoxelIndex, VoxelHash>& voxels,
+              const Eigen::Vector3d& reference_origin, double voxel) {
+  if (voxels.empty()) return true;
+  const Eigen::Vector3d q = (p_world - reference_origin) / voxel;
+  const VoxelIndex v{static_cast<std::int32_t>(std::lround(q.x())),
+                     static_cast<std::int32_t>(std::lround(q.y())),
+                     static_cast<std::int32_t>(std::lround(q.z()))};
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (voxels.count({v.x + dx, v.y + dy, v.z + dz}) != 0) return true;
+  return false;
+}
+
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0;
   const std::size_t k =
@@ -269,8 +360,10 @@ namespace {
 // One cluster of changed voxels of one kind measured on the surfaces of both volumes; nothing
 // where it has no measurable displacement. Splinters are measured too (the false-alarm limit
 // is fitted to every cluster); the caller drops them.
-std::optional<DetectedChange> measureCluster(const std::vector<VoxelIndex>& cluster,
-                                             ChangeKind kind, const ClusterContext& ctx) {
+// `placing`: the voxels that place the box (atVoxels), or null for boxVoxels of the cluster.
+std::optional<DetectedChange> measureCluster(
+    const std::vector<VoxelIndex>& cluster, ChangeKind kind, const ClusterContext& ctx,
+    const std::unordered_set<VoxelIndex, VoxelHash>* placing = nullptr) {
   const double voxel = ctx.reference.config().voxel_size_m;
   const std::unordered_set<VoxelIndex, VoxelHash> in(cluster.begin(), cluster.end());
   const std::vector<Eigen::Vector3d> cur = clusterSurface(
@@ -300,7 +393,7 @@ std::optional<DetectedChange> measureCluster(const std::vector<VoxelIndex>& clus
                    ctx.config.min_weight);
   std::vector<double> displacement;
   // Where each displacement ends: the other campaign's wall that bounds the change.
-  std::vector<Eigen::Vector3d> moved_to;
+  std::vector<Eigen::Vector3d> moved_to, moved_from;
   std::size_t without_other = 0;
   if (!other_points.empty()) {
     const CloudKdTree tree(std::move(other_points));
@@ -314,6 +407,7 @@ std::optional<DetectedChange> measureCluster(const std::vector<VoxelIndex>& clus
       if (tree.nearest(s.cast<float>(), max_m, &n)) {
         displacement.push_back(std::sqrt(static_cast<double>(n.distance_sq)));
         moved_to.push_back(tree.points()[n.index].cast<double>());
+        moved_from.push_back(s);
       } else {
         ++without_other;
       }
@@ -327,6 +421,7 @@ std::optional<DetectedChange> measureCluster(const std::vector<VoxelIndex>& clus
   if (4 * without_other > own.size() && own.size() >= 8) {
     displacement.assign(1, pcaBox(own).extent.minCoeff());
     moved_to.clear();
+    moved_from.clear();
   }
   if (displacement.empty()) return std::nullopt;
 
@@ -340,10 +435,24 @@ std::optional<DetectedChange> measureCluster(const std::vector<VoxelIndex>& clus
   std::vector<Eigen::Vector3d> points = cur;
   points.insert(points.end(), ref.begin(), ref.end());
   const double area_m2 = footprintArea(points, pcaBox(points), voxel);
-  points.insert(points.end(), moved_to.begin(), moved_to.end());
+  // The box leaves out the fragments that are splinters beside the change (boxVoxels).
+  const std::unordered_set<VoxelIndex, VoxelHash> own_placing =
+      placing ? std::unordered_set<VoxelIndex, VoxelHash>{}
+              : boxVoxels(cluster, in, voxel, ctx.config.min_area_m2);
+  const std::unordered_set<VoxelIndex, VoxelHash>& box_voxels = placing ? *placing : own_placing;
+  const Eigen::Vector3d& origin = ctx.reference.origin();
+  std::vector<Eigen::Vector3d> box_points;
+  for (const Eigen::Vector3d& p : points)
+    if (atVoxels(p, box_voxels, origin, voxel)) box_points.push_back(p);
+  for (std::size_t i = 0; i < moved_to.size(); ++i)
+    if (atVoxels(moved_from[i], box_voxels, origin, voxel)) box_points.push_back(moved_to[i]);
+  if (box_points.empty()) {
+    box_points = std::move(points);
+    box_points.insert(box_points.end(), moved_to.begin(), moved_to.end());
+  }
   DetectedChange c;
   c.kind = kind;
-  c.box = pcaBox(points);
+  c.box = pcaBox(box_points);
   c.area_m2 = area_m2;
   c.max_displacement_m = percentile(displacement, 0.95);
   c.mean_displacement_m = std::accumulate(displacement.begin(), displacement.end(), 0.0) /
@@ -468,8 +577,22 @@ MeasuredChanges measureChanges(const std::vector<ChangedVoxel>& voxels, const Cl
           findings.push_back(out[first]);
           continue;
         }
+        // Each change joined places the box as it placed its own.
+        std::unordered_map<std::size_t, std::vector<VoxelIndex>> parts;
+        for (std::size_t k : group)
+          parts[kept_from[k]].push_back(kept[k].v);
+        std::unordered_set<VoxelIndex, VoxelHash> placing;
+        for (const auto& entry : parts) {
+          const std::vector<VoxelIndex>& part = entry.second;
+          const std::unordered_set<VoxelIndex, VoxelHash> in(part.begin(), part.end());
+          const std::unordered_set<VoxelIndex, VoxelHash> own =
+              boxVoxels(part, in, voxel, ctx.config.min_area_m2);
+          placing.insert(own.empty() ? in.begin() : own.begin(),
+                         own.empty() ? in.end() : own.end());
+        }
         const ChangeKind kind = kept[group.front()].kind;
-        if (std::optional<DetectedChange> c = measureCluster(clusterOf(kept, group), kind, ctx))
+        if (std::optional<DetectedChange> c =
+                measureCluster(clusterOf(kept, group), kind, ctx, &placing))
           findings.push_back(*c);
       }
       out = std::move(findings);
