@@ -79,6 +79,9 @@ constexpr double kShiftConvergedM = 1e-5;
 // The least slope of a wall against the slice plane that a slice compares: sin(30 deg).
 constexpr float kMinWallSlope = 0.5f;
 
+// The quantised tsd of a voxel observed only as free space.
+constexpr std::int16_t kFreeTsdQ = static_cast<std::int16_t>(Voxel::kScale);
+
 // Reads a volume in the reference's voxel lattice: `offset` = (current origin - reference
 // origin) / voxel, so reference voxel v is voxel v - offset of the other volume. Caches the last
 // block, since callers walk along x.
@@ -88,12 +91,15 @@ class LatticeReader {
       : volume_(volume), offset_(offset), min_weight_(min_weight) {}
 
   // The tsd the campaign knows at reference voxel v: the fused value, +1 for a cell it saw
-  // through, NaN when it knows nothing.
+  // through or a voxel fused too few times to count whose every observation was free space
+  // (one truncation or more in front of the wall: its tsd is exactly +1), NaN when it knows
+  // nothing. Free space, unlike a fused distance, carries no bias of the directions it was seen
+  // from, so a few observations of it suffice.
   float known(const VoxelIndex& v_ref) {
     const VoxelIndex v{v_ref.x - offset_.x(), v_ref.y - offset_.y(), v_ref.z - offset_.z()};
     const Voxel voxel = fetch(v);
     if (voxel.weight >= min_weight_) return voxel.tsd();
-    if (voxel.weight == 0 && volume_.freeSpace().seenFree(v)) return 1.0f;
+    if (voxel.weight == 0 ? volume_.freeSpace().seenFree(v) : voxel.tsd_q == kFreeTsdQ) return 1.0f;
     return kNaN;
   }
   // The fused value only (no free-space cells), NaN when not observed often enough.

@@ -2,8 +2,9 @@
 // Change detection between two TSD volumes (paper section VI, METHOD.md "Change detection").
 //
 // The volumes are compared z-slice by z-slice as images: a voxel takes part where both campaigns
-// know it, either as a fused voxel or, beyond the fused band, as free space the sensor saw
-// through (TsdVolume::freeSpace()). The difference of the tsd (current - reference, in metres)
+// know it, either as a fused voxel or as free space: beyond the fused band, space the sensor saw
+// through (TsdVolume::freeSpace()), and in it, a voxel fused too few times to count that was
+// free space every time. The difference of the tsd (current - reference, in metres)
 // is thresholded at the detection limit, cleaned by a morphological opening and closing, and the
 // changed voxels are connected in 3D across slices. Clusters closer than `merge_gap_m` merge.
 // The changed surface points of both volumes give each change its PCA box; the displacement is

@@ -168,5 +168,39 @@ TEST(ChangeDetection, SparseScansGiveNoFalseChangeFromTheNoiseTail) {
   EXPECT_GE(limit.below_excess, 8u) << describeExcessLimit(limit);
 }
 
+// A block fallen onto a bunton, scanned as sparsely: the reference saw the space above the
+// bunton where the block now lies from two or three frames only, each time as free space. Those
+// voxels count as known free (a few sightings of free space carry no bias of the directions
+// they came from), and the block is found, as deep1000's at 802 m.
+TEST(ChangeDetection, SparseScansFindABlockWhereTheReferenceSawFreeSpaceFewTimes) {
+  sim::SimConfig config = sim::presetConfig("demo", 6);
+  config.preset = "demo-sparse-block";
+  config.shaft_length_m = 14;
+  config.frame_spacing_m = 1.0;
+  config.points_azimuth_count = 200;
+  config.points_elevation_count = 60;
+  config.points_elevation_max_deg = 60;
+  sim::ChangeSpec block;
+  block.type = sim::ChangeType::FallenBlock;
+  block.level = 2;  // 10 m
+  block.side = 0;
+  block.segment = 0;
+  config.changes = {block};
+  const test::ComparedScene scene =
+      test::simulateAndCompare(config, "demo shaft, sparse scans, a fallen block");
+  const test::ScoreReport score =
+      test::scoreChanges(scene.changes.changes, scene.truth.changes, test::issueFilter());
+  SCOPED_TRACE(test::describe(score));
+  EXPECT_EQ(score.tp, 1u);
+  EXPECT_EQ(score.fp, 0u);
+  ASSERT_EQ(scene.changes.changes.size(), 1u);
+  // Measured: 158 changed voxels, 0.029 m^2, 125 mm mean displacement of the block's 200 mm;
+  // without the few sightings of free space 82 voxels, 0.024 m^2 (just above the splinter
+  // area) and 64 mm.
+  const DetectedChange& c = scene.changes.changes.front();
+  EXPECT_GT(c.voxels, 120u);
+  EXPECT_GT(c.mean_displacement_m, 0.1);
+}
+
 }  // namespace
 }  // namespace sw
