@@ -35,118 +35,118 @@
 <context>
     <name>QObject</name>
     <message>
-        <location filename="../ui/Application.cpp" line="50"/>
+        <location filename="../ui/Application.cpp" line="51"/>
         <source>cannot open the project %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="51"/>
-        <location filename="../ui/Application.cpp" line="55"/>
+        <location filename="../ui/Application.cpp" line="52"/>
+        <location filename="../ui/Application.cpp" line="56"/>
         <source>loading %1 did not finish</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="59"/>
+        <location filename="../ui/Application.cpp" line="60"/>
         <source>the inspection did not finish</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="61"/>
+        <location filename="../ui/Application.cpp" line="62"/>
         <source>a step failed (see the log)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="63"/>
+        <location filename="../ui/Application.cpp" line="64"/>
         <source>there is no change %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="73"/>
+        <location filename="../ui/Application.cpp" line="74"/>
         <source>cannot write the screenshot %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="108"/>
+        <location filename="../ui/Application.cpp" line="115"/>
         <source>ShaftWatch: change detection in mine shafts</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="112"/>
+        <location filename="../ui/Application.cpp" line="119"/>
         <source>Open the project FILE (.swproj).</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="115"/>
+        <location filename="../ui/Application.cpp" line="122"/>
         <source>Open the reference campaign DIR.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="118"/>
+        <location filename="../ui/Application.cpp" line="125"/>
         <source>Open the current campaign DIR.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="121"/>
+        <location filename="../ui/Application.cpp" line="128"/>
         <source>Show the inspection results in DIR.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="124"/>
+        <location filename="../ui/Application.cpp" line="131"/>
         <source>Write the inspection run by --run into DIR.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="127"/>
+        <location filename="../ui/Application.cpp" line="134"/>
         <source>Run the inspection of the two campaigns.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="128"/>
+        <location filename="../ui/Application.cpp" line="135"/>
         <source>Select change N.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="131"/>
+        <location filename="../ui/Application.cpp" line="138"/>
         <source>Show the slice at depth D metres.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="135"/>
+        <location filename="../ui/Application.cpp" line="142"/>
         <source>When the steps are done, save the window to FILE (PNG) and quit.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="138"/>
+        <location filename="../ui/Application.cpp" line="145"/>
         <source>Interface language: en or de.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="143"/>
+        <location filename="../ui/Application.cpp" line="150"/>
         <source>Reference campaign, or a project file (.swproj)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="145"/>
+        <location filename="../ui/Application.cpp" line="152"/>
         <source>Current campaign</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="166"/>
+        <location filename="../ui/Application.cpp" line="173"/>
         <source>--select needs a change number (1, 2, ...), not &quot;%1&quot;</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="175"/>
+        <location filename="../ui/Application.cpp" line="182"/>
         <source>--depth needs metres, not &quot;%1&quot;</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="180"/>
+        <location filename="../ui/Application.cpp" line="187"/>
         <source>--run needs --reference DIR and --current DIR</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/Application.cpp" line="103"/>
+        <location filename="../ui/Application.cpp" line="110"/>
         <source>no translation for the language &quot;%1&quot; (en, de)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1624,97 +1624,97 @@ Volume: %5 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="459"/>
+        <location filename="../ui/MainWindow.cpp" line="455"/>
         <source>Opening the change list</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="467"/>
+        <location filename="../ui/MainWindow.cpp" line="463"/>
         <source>The developed view needs both volumes of a finished inspection.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="567"/>
+        <location filename="../ui/MainWindow.cpp" line="563"/>
         <source>About ShaftWatch</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="568"/>
+        <location filename="../ui/MainWindow.cpp" line="564"/>
         <source>&lt;h3&gt;ShaftWatch %1&lt;/h3&gt;&lt;p&gt;Change detection in vertical mine shafts: two measurement campaigns are fused into truncated signed distance volumes, the later one is aligned to the earlier one, and the shaft wall is compared slice by slice.&lt;/p&gt;</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="584"/>
-        <location filename="../ui/MainWindow.cpp" line="654"/>
+        <location filename="../ui/MainWindow.cpp" line="580"/>
+        <location filename="../ui/MainWindow.cpp" line="650"/>
         <location filename="../ui/MainWindowProject.cpp" line="166"/>
         <location filename="../ui/MainWindowProject.cpp" line="167"/>
         <source>Open project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="601"/>
-        <location filename="../ui/MainWindow.cpp" line="611"/>
+        <location filename="../ui/MainWindow.cpp" line="597"/>
+        <location filename="../ui/MainWindow.cpp" line="607"/>
         <source>Quit ShaftWatch</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="602"/>
+        <location filename="../ui/MainWindow.cpp" line="598"/>
         <source>%1 is still running. Cancel it and quit? Steps already finished are kept and are not redone next time.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="637"/>
+        <location filename="../ui/MainWindow.cpp" line="633"/>
         <source>Project %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="639"/>
-        <location filename="../ui/MainWindow.cpp" line="681"/>
+        <location filename="../ui/MainWindow.cpp" line="635"/>
+        <location filename="../ui/MainWindow.cpp" line="677"/>
         <source>Inspection %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="641"/>
+        <location filename="../ui/MainWindow.cpp" line="637"/>
         <source>%1 and %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="684"/>
+        <location filename="../ui/MainWindow.cpp" line="680"/>
         <source>Reference: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="686"/>
+        <location filename="../ui/MainWindow.cpp" line="682"/>
         <source>shaft %1 m to %2 m (%3 m)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="689"/>
+        <location filename="../ui/MainWindow.cpp" line="685"/>
         <source>No reference</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="692"/>
+        <location filename="../ui/MainWindow.cpp" line="688"/>
         <source>Current: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="694"/>
+        <location filename="../ui/MainWindow.cpp" line="690"/>
         <source>no current</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="697"/>
+        <location filename="../ui/MainWindow.cpp" line="693"/>
         <source>voxel %1 mm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="699"/>
+        <location filename="../ui/MainWindow.cpp" line="695"/>
         <source>volume %1 m to %2 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="702"/>
+        <location filename="../ui/MainWindow.cpp" line="698"/>
         <source>%n change(s)</source>
         <translation>
             <numerusform>%n change</numerusform>
@@ -1722,12 +1722,12 @@ Volume: %5 m³</source>
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="704"/>
+        <location filename="../ui/MainWindow.cpp" line="700"/>
         <source>not compared yet</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="706"/>
+        <location filename="../ui/MainWindow.cpp" line="702"/>
         <source>voxel %1 mm (settings)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1814,7 +1814,7 @@ Volume: %5 m³</source>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="463"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="593"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="598"/>
         <source>%1 mm</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1879,217 +1879,217 @@ Volume: %5 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="578"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="583"/>
         <source>automatic</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="579"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="584"/>
         <source>yes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="579"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="584"/>
         <source>no</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="648"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="653"/>
         <source>SHAFT INSPECTION REPORT</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="653"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="658"/>
         <source>Unnamed site</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="656"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="661"/>
         <source>Change detection between two surveys of the shaft wall</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="658"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="663"/>
         <source>Survey of %1 compared with the survey of %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="663"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="668"/>
         <source>Made from an inspection folder, not a project: no decisions are recorded, so every change is pending. This report lists what was detected; it is not a record of an examination and has no sign-off.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="674"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="679"/>
         <source>Mine</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="675"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="680"/>
         <source>Shaft</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="676"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="681"/>
         <source>Compartment</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="677"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="682"/>
         <source>Inspector</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="680"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="685"/>
         <source>Project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="680"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="685"/>
         <source>Inspection folder</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="683"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="688"/>
         <source>Software</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="684"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1179"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="689"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1192"/>
         <source>ShaftWatch %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="689"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1150"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="694"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1163"/>
         <source>Fingerprint</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="693"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="698"/>
         <source>Warning: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="630"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="632"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="635"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="637"/>
         <source>Parameter</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="631"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="633"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="636"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="638"/>
         <source>Value</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="702"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="707"/>
         <source>No alignment record (aligned/alignment.json) was found in the inspection folder.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="724"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="729"/>
         <source>horizontal |Δx, Δy|</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="725"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="730"/>
         <source>vertical Δz</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="727"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="732"/>
         <source>residual RMS</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="738"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="743"/>
         <source>depth below the collar (m)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="748"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="753"/>
         <source>Drift correction along the shaft: translation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="750"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="755"/>
         <source>correction (cm)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="753"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="758"/>
         <source>Drift correction along the shaft: rotation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="755"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="760"/>
         <source>rotation (°)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="760"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="765"/>
         <source>Registration residual</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="760"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="765"/>
         <source>RMS (mm)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="773"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="778"/>
         <source>No decisions recorded: all are pending.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="778"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="783"/>
         <source>By kind</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="779"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="784"/>
         <source>By status</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="780"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="785"/>
         <source>By severity</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="784"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="789"/>
         <source>total</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="811"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="816"/>
         <source>Detection limit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="814"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="819"/>
         <source>changes.json records no detection limit.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="817"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="822"/>
         <source>Threshold used</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="819"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="824"/>
         <source>(given)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="819"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="824"/>
         <source>(computed: LoD95)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="543"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="821"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="826"/>
         <source>LoD95</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2100,13 +2100,13 @@ Volume: %5 m³</source>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="512"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="707"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="712"/>
         <source>1 frame</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="514"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="708"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="713"/>
         <source>%1 frames</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2166,392 +2166,412 @@ Volume: %5 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="552"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="553"/>
+        <source>False changes allowed per 100 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="555"/>
         <source>Merge gap</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="554"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="557"/>
+        <source>Join gap</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="559"/>
         <source>Search distance</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="556"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="561"/>
         <source>Opening radius</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="558"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="563"/>
         <source>Closing radius</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="560"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="565"/>
         <source>Fewest observations</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="562"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="567"/>
         <source>Weight ratio</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="564"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="569"/>
         <source>Typical weight</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="566"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="571"/>
         <source>Smallest one-sided area</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="588"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="593"/>
         <source>automatic (%1)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="595"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="600"/>
         <source>%1 m²</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="597"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="602"/>
         <source>1 voxel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="597"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="602"/>
         <source>%1 voxels</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="607"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="612"/>
         <source>Detection parameters</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="608"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="613"/>
         <source>As recorded in changes.json; the key of each is in small type.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="668"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="673"/>
         <source>1 change is still pending: the examination is not complete.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="670"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="675"/>
         <source>%1 changes are still pending: the examination is not complete.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="678"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="683"/>
         <source>Reference survey</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="679"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="684"/>
         <source>Current survey</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="686"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="691"/>
         <source>Report made</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="699"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="704"/>
         <source>Registration quality</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="710"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="715"/>
         <source>The navigation of the current survey drifts along the shaft. Before the comparison, each of its %1 was registered to the reference survey and its pose corrected by a rigid transform (T_fix); %2 converged, %3 degenerate (the wall there did not constrain every direction). The correction reaches %4 and %5 at the bottom of the survey, %6 and %7 at most. Median residual RMS of the registration: %8.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="726"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="731"/>
         <source>rotation angle of T_fix</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="729"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="734"/>
         <source>degenerate or not converged</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="766"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="771"/>
         <source>Summary</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="769"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="774"/>
         <source>No change was detected.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="770"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="775"/>
         <source>1 change was detected.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="771"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="776"/>
         <source>%1 changes were detected.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="822"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="827"/>
         <source>%1 = 1.96 × (surface noise + registration)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="824"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="829"/>
         <source>Surface noise</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="825"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="830"/>
         <source>%1 (robust sigma on %2 wall voxels where both surveys agree)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="828"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="833"/>
         <source>Registration</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="829"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="834"/>
         <source>%1 (%2)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="831"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="836"/>
         <source>Systematic offset</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="835"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="840"/>
+        <source>False-alarm limit</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="841"/>
+        <source>%1 L above the threshold (area × excess displacement), from the tail of %2 clusters; %3 turned away</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="848"/>
         <source>Wall compared</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="836"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="849"/>
         <source>%1 m²; seen by the reference only %2 m², by the current only %3 m²</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="843"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="856"/>
         <source>Changes smaller than the threshold cannot be told from noise and registration error, and are not reported.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="851"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="864"/>
         <source>Findings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="856"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="869"/>
         <source>Depth below the collar; bearing clockwise from grid north about the shaft axis; size is the box&apos;s length × width on the wall, with the changed area under it; max is the 95th percentile of the wall&apos;s displacement.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="902"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="915"/>
         <source>The wall unrolled: bearing across (north at 0°, east at 90°), depth down, the current survey&apos;s displacement from the reference in colour (red: gain, blue: loss). Every change is outlined with its id, whatever its status.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="909"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="922"/>
         <source>Location of the changes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="929"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="942"/>
         <source>Confirmed changes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1008"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1021"/>
         <source>%1 × %2 m on the wall, area %3 m², volume %4 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1037"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1050"/>
         <source>Cross-section at the change: reference wall black, current wall orange, an enlarged inset on the right</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1044"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1057"/>
         <source>Developed view: the wall around the change unrolled</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1048"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1061"/>
         <source>The same wall in an oblique view, the change&apos;s box outlined</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1055"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1068"/>
         <source>Reference survey: the slice through the change</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1059"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1072"/>
         <source>Current survey (aligned): the same slice</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1070"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1083"/>
         <source>Rejected changes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1123"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1136"/>
         <source>Sign-off</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1152"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1165"/>
         <source>SHA-256 over the campaigns&apos; manifests, changes.json, the parameters and the decisions. Run “shaftwatch report” on the project to check this report: it prints the project&apos;s fingerprint as it is now, and the same fingerprint means that this report matches the project.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="853"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="866"/>
         <source>No change above the detection limit was found.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="863"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1073"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1106"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="876"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1086"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1119"/>
         <source>ID</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="864"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1074"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="877"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1087"/>
         <source>Depth
 (m)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="865"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1075"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="878"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1088"/>
         <source>Bearing
 (°)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="866"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1076"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1108"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="879"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1089"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1121"/>
         <source>Kind</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="867"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="880"/>
         <source>Size (m)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="868"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1077"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="881"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1090"/>
         <source>Max
 (mm)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="869"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1023"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="882"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1036"/>
         <source>Severity</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="870"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1109"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="883"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1122"/>
         <source>Status</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="871"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1024"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="884"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1037"/>
         <source>Action</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="872"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1026"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1110"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="885"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1039"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1123"/>
         <source>Note</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="876"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="889"/>
         <source>%1&#xa0;×&#xa0;%2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="878"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="891"/>
         <source>%1&#xa0;m²</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="890"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="903"/>
         <source>by %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="931"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="944"/>
         <source>No change has been confirmed.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="932"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="945"/>
         <source>No decisions recorded: no change is confirmed.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="999"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1012"/>
         <source>Change %1: %2 at %3 depth, bearing %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1007"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1020"/>
         <source>Size</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1011"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1024"/>
         <source>Displacement</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1012"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1025"/>
         <source>max %1, mean %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1015"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1028"/>
         <source>Score</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1016"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1029"/>
         <source>Box centre</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1017"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1030"/>
         <source>x %1, y %2, z %3 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1025"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1038"/>
         <source>Deadline</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1027"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1040"/>
         <source>Decided</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2561,72 +2581,72 @@ Volume: %5 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1063"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1076"/>
         <source>The volumes were not available: no developed view or oblique view of the wall around this change.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1078"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1091"/>
         <source>Reason</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1079"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1092"/>
         <source>Decided by</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1088"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1101"/>
         <source>(no reason given)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1094"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1107"/>
         <source>No change was rejected.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1099"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1112"/>
         <source>Decisions without a change</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1100"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1113"/>
         <source>These decisions of the project match no change of the inspection (the detection was re-run or its parameters changed). They are not counted above.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1107"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1120"/>
         <source>Depth (m)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1126"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1139"/>
         <source>No decisions are recorded in an inspection folder: open it as a project, decide on every change, and make the report from the project to sign it.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1129"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1142"/>
         <source>I have examined the changes listed in this report. The decisions, actions and deadlines above are mine.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1146"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1159"/>
         <source>Inspector (name)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1147"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1160"/>
         <source>Date</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1148"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1161"/>
         <source>Signature</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1178"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1191"/>
         <source>Shaft inspection report: %1</source>
         <translation type="unfinished"></translation>
     </message>
