@@ -43,8 +43,8 @@ TsdVolume wallVolume(const std::vector<Patch>& moved, double moved_m) {
           for (const Patch& p : moved)
             if (p.contains(y, z)) wall = kWallX - moved_m;
           const double tsd = std::clamp((wall - x) / truncation, -1.0, 1.0);
-          block[static_cast<std::size_t>(k)] =
-              Voxel{static_cast<std::int16_t>(std::lround(tsd * static_cast<double>(Voxel::kScale))), 10};
+          block[static_cast<std::size_t>(k)] = Voxel{
+              static_cast<std::int16_t>(std::lround(tsd * static_cast<double>(Voxel::kScale))), 10};
         }
       }
   return volume;
@@ -119,8 +119,8 @@ TEST(ChangeBox, ASmallPieceAtTheEdgeOfAChangeIsBoxedWithIt) {
   ShaftAxis::Sample sample;
   sample.radius_m = kWallX;
   const ShaftAxis axis({sample}, 1.0);
-  const ClusterContext context{reference, current, Eigen::Vector3i::Zero(), config, limit, axis,
-                               1.0};
+  const ClusterContext context{reference, current, Eigen::Vector3i::Zero(), config, limit,
+                               axis,      1.0};
   const MeasuredChanges measured = measureChanges(gainVoxels({change, edge}, moved_m), context);
   ASSERT_EQ(measured.changes.size(), 1u);
   const DetectedChange& c = measured.changes.front();
