@@ -64,27 +64,45 @@ std::vector<ChangedVoxel> gainVoxels(const std::vector<Patch>& moved, double mov
   return out;
 }
 
+// The reference wall, the current one with `moved` patches moved `moved_m` towards the shaft,
+// and what measureChanges needs besides the voxels: the defaults with a 7 mm threshold, and no
+// false-alarm limit (a few clusters at most: no tail to fit).
+struct WallScene {
+  WallScene(const std::vector<Patch>& moved, double moved_m)
+      : reference(wallVolume({}, 0)), current(wallVolume(moved, moved_m)) {
+    config.false_rate_per_100m = 0;
+    limit.threshold_m = 0.007;
+    ShaftAxis::Sample sample;
+    sample.radius_m = kWallX;
+    axis = ShaftAxis({sample}, 1.0);
+  }
+  MeasuredChanges measure(const std::vector<ChangedVoxel>& voxels) const {
+    const ClusterContext context{reference, current, Eigen::Vector3i::Zero(), config, limit,
+                                 axis,      1.0};
+    return measureChanges(voxels, context);
+  }
+  // The longest and the middle side of a change's box.
+  static Eigen::Vector2d longSides(const DetectedChange& c) {
+    Eigen::Vector3d sides = c.box.extent;
+    std::sort(sides.data(), sides.data() + 3);
+    return {sides[2], sides[1]};
+  }
+
+  TsdVolume reference, current;
+  ChangeConfig config;
+  DetectionLimit limit;
+  ShaftAxis axis;
+};
+
 TEST(ChangeBox, ASplinterJoinedByTheMergeGapCountsInTheAreaButDoesNotStretchTheBox) {
   const Patch change{-0.2, 0.2, -0.1, 0.1};
   const Patch splinter{0.3, 0.36, -0.03, 0.03};  // 10 cm beyond the change's edge
   const double moved_m = 0.05;
-  const TsdVolume reference = wallVolume({}, 0);
-  const TsdVolume current = wallVolume({change, splinter}, moved_m);
+  const WallScene scene({change, splinter}, moved_m);
+  ASSERT_GT(scene.config.merge_gap_m, 0.1);
 
-  ChangeConfig config;
-  config.false_rate_per_100m = 0;  // two clusters at most: nothing to fit a tail to
-  ASSERT_GT(config.merge_gap_m, 0.1);
-  DetectionLimit limit;
-  limit.threshold_m = 0.007;
-  ShaftAxis::Sample sample;
-  sample.radius_m = kWallX;
-  const ShaftAxis axis({sample}, 1.0);
-  const ClusterContext context{reference, current, Eigen::Vector3i::Zero(), config, limit,
-                               axis,      1.0};
-
-  const MeasuredChanges with_splinter =
-      measureChanges(gainVoxels({change, splinter}, moved_m), context);
-  const MeasuredChanges alone = measureChanges(gainVoxels({change}, moved_m), context);
+  const MeasuredChanges with_splinter = scene.measure(gainVoxels({change, splinter}, moved_m));
+  const MeasuredChanges alone = scene.measure(gainVoxels({change}, moved_m));
   ASSERT_EQ(with_splinter.changes.size(), 1u);
   ASSERT_EQ(alone.changes.size(), 1u);
   const DetectedChange& joined = with_splinter.changes.front();
@@ -99,9 +117,8 @@ TEST(ChangeBox, ASplinterJoinedByTheMergeGapCountsInTheAreaButDoesNotStretchTheB
   EXPECT_LT((joined.box.center - own.box.center).norm(), 1e-6);
   EXPECT_NEAR(joined.box.center.y(), 0.0, 0.02);
   EXPECT_NEAR(joined.box.center.z(), 0.0, 0.02);
-  Eigen::Vector3d sides = joined.box.extent;
-  std::sort(sides.data(), sides.data() + 3);
-  EXPECT_NEAR(sides[2], 0.4, 0.05);
+  const Eigen::Vector2d sides = WallScene::longSides(joined);
+  EXPECT_NEAR(sides[0], 0.4, 0.05);
   EXPECT_NEAR(sides[1], 0.2, 0.05);
 }
 
@@ -110,24 +127,12 @@ TEST(ChangeBox, ASmallPieceAtTheEdgeOfAChangeIsBoxedWithIt) {
   const Patch change{-0.2, 0.2, -0.1, 0.1};
   const Patch edge{0.24, 0.30, -0.03, 0.03};
   const double moved_m = 0.05;
-  const TsdVolume reference = wallVolume({}, 0);
-  const TsdVolume current = wallVolume({change, edge}, moved_m);
-  ChangeConfig config;
-  config.false_rate_per_100m = 0;
-  DetectionLimit limit;
-  limit.threshold_m = 0.007;
-  ShaftAxis::Sample sample;
-  sample.radius_m = kWallX;
-  const ShaftAxis axis({sample}, 1.0);
-  const ClusterContext context{reference, current, Eigen::Vector3i::Zero(), config, limit,
-                               axis,      1.0};
-  const MeasuredChanges measured = measureChanges(gainVoxels({change, edge}, moved_m), context);
+  const WallScene scene({change, edge}, moved_m);
+  const MeasuredChanges measured = scene.measure(gainVoxels({change, edge}, moved_m));
   ASSERT_EQ(measured.changes.size(), 1u);
   const DetectedChange& c = measured.changes.front();
   EXPECT_NEAR(c.box.center.y(), 0.05, 0.02);  // from -0.2 to 0.3
-  Eigen::Vector3d sides = c.box.extent;
-  std::sort(sides.data(), sides.data() + 3);
-  EXPECT_NEAR(sides[2], 0.5, 0.05);
+  EXPECT_NEAR(WallScene::longSides(c)[0], 0.5, 0.05);
 }
 
 // A change that the noise broke into pieces, none of them large enough alone, keeps the box of
@@ -136,25 +141,13 @@ TEST(ChangeBox, AChangeOfSplintersOnlyIsBoxedWhole) {
   const std::vector<Patch> pieces = {
       {-0.15, -0.09, -0.03, 0.03}, {-0.03, 0.03, -0.03, 0.03}, {0.09, 0.15, -0.03, 0.03}};
   const double moved_m = 0.05;
-  const TsdVolume reference = wallVolume({}, 0);
-  const TsdVolume current = wallVolume(pieces, moved_m);
-  ChangeConfig config;
-  config.false_rate_per_100m = 0;
-  config.min_area_m2 = 0.01;  // the three together pass (0.019 m2), each alone does not
-  DetectionLimit limit;
-  limit.threshold_m = 0.007;
-  ShaftAxis::Sample sample;
-  sample.radius_m = kWallX;
-  const ShaftAxis axis({sample}, 1.0);
-  const ClusterContext context{reference, current, Eigen::Vector3i::Zero(), config, limit,
-                               axis,      1.0};
-  const MeasuredChanges measured = measureChanges(gainVoxels(pieces, moved_m), context);
+  WallScene scene(pieces, moved_m);
+  scene.config.min_area_m2 = 0.01;  // the three together pass (0.019 m2), each alone does not
+  const MeasuredChanges measured = scene.measure(gainVoxels(pieces, moved_m));
   ASSERT_EQ(measured.changes.size(), 1u);
   const DetectedChange& c = measured.changes.front();
   EXPECT_NEAR(c.box.center.y(), 0.0, 0.02);
-  Eigen::Vector3d sides = c.box.extent;
-  std::sort(sides.data(), sides.data() + 3);
-  EXPECT_NEAR(sides[2], 0.3, 0.05);  // from the first piece to the last
+  EXPECT_NEAR(WallScene::longSides(c)[0], 0.3, 0.05);  // from the first piece to the last
 }
 
 }  // namespace
