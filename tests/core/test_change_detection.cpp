@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <string>
 
 #include "core/sim/Presets.h"
 #include "support/ChangeScenes.h"
@@ -128,19 +130,27 @@ TEST(ChangeDetection, ChangesOfOneKindWithinTheJoinGapAreOneFinding) {
   EXPECT_EQ(score.fp, 0u);
 }
 
+// The demo shaft, `length_m` long, scanned as sparsely as the deep1000 preset: a frame every
+// metre, 200 x 60 points a frame up to 60 degrees of elevation. No changes.
+sim::SimConfig sparseDemo(std::uint64_t seed, const std::string& name, double length_m) {
+  sim::SimConfig config = sim::presetConfig("demo", seed);
+  config.preset = name;
+  config.shaft_length_m = length_m;
+  config.frame_spacing_m = 1.0;
+  config.points_azimuth_count = 200;
+  config.points_elevation_count = 60;
+  config.points_elevation_max_deg = 60;
+  config.changes.clear();
+  return config;
+}
+
 // Sparse scans (a frame every metre, 200 x 60 points a frame, as the deep1000 preset has) fuse
 // into noisier walls whose noise is correlated over larger patches: about one noise cluster in
 // 2 m of shaft then passes the threshold and the splinter area (17 on these 30 m). The
 // false-alarm limit, fitted to the tail of all the clusters' excess volumes, turns them away and
 // keeps the real changes.
 TEST(ChangeDetection, SparseScansGiveNoFalseChangeFromTheNoiseTail) {
-  sim::SimConfig config = sim::presetConfig("demo", 5);
-  config.preset = "demo-sparse";
-  config.shaft_length_m = 30;
-  config.frame_spacing_m = 1.0;
-  config.points_azimuth_count = 200;
-  config.points_elevation_count = 60;
-  config.points_elevation_max_deg = 60;
+  sim::SimConfig config = sparseDemo(5, "demo-sparse", 30);
   sim::ChangeSpec bulge;
   bulge.type = sim::ChangeType::Bulge;
   bulge.depth_m = 12.0;
@@ -173,13 +183,7 @@ TEST(ChangeDetection, SparseScansGiveNoFalseChangeFromTheNoiseTail) {
 // voxels count as known free (a few sightings of free space carry no bias of the directions
 // they came from), and the block is found, as deep1000's at 802 m.
 TEST(ChangeDetection, SparseScansFindABlockWhereTheReferenceSawFreeSpaceFewTimes) {
-  sim::SimConfig config = sim::presetConfig("demo", 6);
-  config.preset = "demo-sparse-block";
-  config.shaft_length_m = 14;
-  config.frame_spacing_m = 1.0;
-  config.points_azimuth_count = 200;
-  config.points_elevation_count = 60;
-  config.points_elevation_max_deg = 60;
+  sim::SimConfig config = sparseDemo(6, "demo-sparse-block", 14);
   sim::ChangeSpec block;
   block.type = sim::ChangeType::FallenBlock;
   block.level = 2;  // 10 m
