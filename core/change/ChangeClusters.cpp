@@ -205,26 +205,18 @@ constexpr double kEdgeGapM = 0.08;
 // its centre (by 14 cm on a 0.4 m bulge in a corner of rect60). Empty when every voxel places
 // it: one fragment, or none that reaches the splinter area on its own (a change that the noise
 // broke into pieces).
-std::unordered_set<VoxelIndex, VoxelHash> boxVoxels(
-    const std::vector<VoxelIndex>& cluster, const std::unordered_set<VoxelIndex, VoxelHash>& in,
-    double voxel, double min_area_m2) {
-  std::unordered_set<VoxelIndex, VoxelHash> seen;
+std::unordered_set<VoxelIndex, VoxelHash> boxVoxels(const std::vector<VoxelIndex>& cluster,
+                                                    double voxel, double min_area_m2) {
+  std::vector<ChangedVoxel> as_changed;
+  as_changed.reserve(cluster.size());
+  for (const VoxelIndex& v : cluster)
+    as_changed.push_back({v, ChangeKind::Gain});  // one kind: only the connectivity counts
   std::vector<std::vector<VoxelIndex>> fragments;
-  for (const VoxelIndex& seed : cluster) {
-    if (!seen.insert(seed).second) continue;
+  for (const std::vector<std::size_t>& group : clusterVoxels(as_changed, 1.0)) {
     std::vector<VoxelIndex>& fragment = fragments.emplace_back();
-    std::vector<VoxelIndex> stack{seed};
-    while (!stack.empty()) {
-      const VoxelIndex v = stack.back();
-      stack.pop_back();
-      fragment.push_back(v);
-      for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const VoxelIndex u{v.x + dx, v.y + dy, v.z + dz};
-            if (in.count(u) != 0 && seen.insert(u).second) stack.push_back(u);
-          }
-    }
+    fragment.reserve(group.size());
+    for (std::size_t i : group)
+      fragment.push_back(cluster[i]);
   }
   std::unordered_set<VoxelIndex, VoxelHash> kept;
   if (fragments.size() == 1) return kept;
@@ -438,7 +430,7 @@ std::optional<DetectedChange> measureCluster(
   // The box leaves out the fragments that are splinters beside the change (boxVoxels).
   const std::unordered_set<VoxelIndex, VoxelHash> own_placing =
       placing ? std::unordered_set<VoxelIndex, VoxelHash>{}
-              : boxVoxels(cluster, in, voxel, ctx.config.min_area_m2);
+              : boxVoxels(cluster, voxel, ctx.config.min_area_m2);
   const std::unordered_set<VoxelIndex, VoxelHash>& box_voxels = placing ? *placing : own_placing;
   const Eigen::Vector3d& origin = ctx.reference.origin();
   std::vector<Eigen::Vector3d> box_points;
@@ -584,11 +576,12 @@ MeasuredChanges measureChanges(const std::vector<ChangedVoxel>& voxels, const Cl
         std::unordered_set<VoxelIndex, VoxelHash> placing;
         for (const auto& entry : parts) {
           const std::vector<VoxelIndex>& part = entry.second;
-          const std::unordered_set<VoxelIndex, VoxelHash> in(part.begin(), part.end());
           const std::unordered_set<VoxelIndex, VoxelHash> own =
-              boxVoxels(part, in, voxel, ctx.config.min_area_m2);
-          placing.insert(own.empty() ? in.begin() : own.begin(),
-                         own.empty() ? in.end() : own.end());
+              boxVoxels(part, voxel, ctx.config.min_area_m2);
+          if (own.empty())
+            placing.insert(part.begin(), part.end());
+          else
+            placing.insert(own.begin(), own.end());
         }
         const ChangeKind kind = kept[group.front()].kind;
         if (std::optional<DetectedChange> c =
