@@ -248,8 +248,13 @@ std::vector<std::uint8_t> encodeCrossSectionPng(const CrossSectionData& d,
   whole.ppm = config.panel_px / std::max(hi.x() - lo.x(), hi.y() - lo.y());
   whole.x0 = lo.x();
   whole.y1 = hi.y();
-  whole.width = static_cast<int>(std::ceil((hi.x() - lo.x()) * whole.ppm));
-  whole.height = static_cast<int>(std::ceil((hi.y() - lo.y()) * whole.ppm));
+  // span * (panel / span) can round to just above the panel size: the longer side is the panel.
+  auto panelSide = [&](double span_m) {
+    return std::clamp(static_cast<int>(std::ceil(span_m * whole.ppm - 1e-6)), 1,
+                      static_cast<int>(config.panel_px));
+  };
+  whole.width = panelSide(hi.x() - lo.x());
+  whole.height = panelSide(hi.y() - lo.y());
 
   // The inset: a square around the box section, when it magnifies enough to be worth it.
   std::optional<View> inset;
