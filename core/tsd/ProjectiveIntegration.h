@@ -17,11 +17,11 @@
 //     sensor frame along the sensor's own metric, and the pixel that measured it;
 //   const std::uint8_t* color(int pixel) const;  // RGB of that pixel, nullptr without colour.
 // and may provide
-//   void measureRow(const Eigen::Vector3f& p0, const Eigen::Vector3f& step, float* sd_m,
-//                   int* pixel) const;
-//     the same for the kBlockSide points of a block row, p0, p0 + step, ... (each the one before
-//     plus step, as the loop below makes them), with pixel -1 where measure() returns false: a
-//     projector that can share work along a row (the face of a cube map) does it there.
+//   void updateBlock(const BlockInSensor& block_sensor, const VoxelUpdate& update,
+//                    VoxelBlock& block) const;
+//     the whole update of one block without colour, the same as the loop below would do with
+//     measure() at the centres BlockInSensor gives: a projector that can share work along a
+//     block row (the face of a cube map, SIMD) does it there.
 
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -40,10 +40,32 @@
 
 namespace sw::detail {
 
+// The running average's parameters.
+struct VoxelUpdate {
+  float inv_truncation = 0;
+  float min_sd_m = 0;  // minus the truncation: voxels further behind the surface are left alone
+  int max_weight = 0;
+};
+
+// A block's voxel centres in the sensor frame: voxel (x, y, z) of the block is at
+// p0 + z step_z + y step_y + x step_x, evaluated in that order (rowStart, then the row).
+struct BlockInSensor {
+  Eigen::Vector3f p0, step_x, step_y, step_z;
+  Eigen::Vector3f rowStart(int y, int z) const {
+    const auto fy = static_cast<float>(y), fz = static_cast<float>(z);
+    return {p0.x() + fz * step_z.x() + fy * step_y.x(), p0.y() + fz * step_z.y() + fy * step_y.y(),
+            p0.z() + fz * step_z.z() + fy * step_y.z()};
+  }
+  static Eigen::Vector3f along(const Eigen::Vector3f& row, const Eigen::Vector3f& step, int x) {
+    const auto fx = static_cast<float>(x);
+    return {row.x() + fx * step.x(), row.y() + fx * step.y(), row.z() + fx * step.z()};
+  }
+};
+
 template <class Projector>
-concept ProjectsRows = requires(const Projector& p, const Eigen::Vector3f& v, float* sd,
-                                int* pixel) {
-  p.measureRow(v, v, sd, pixel);
+concept UpdatesBlocks = requires(const Projector& p, const BlockInSensor& b, const VoxelUpdate& u,
+                                 VoxelBlock& block) {
+  p.updateBlock(b, u, block);
 };
 
 // Calls `emit(key)` for every block that the segment a..b (volume frame, metres) passes through.
@@ -206,52 +228,46 @@ void integrateProjective(TsdVolume& volume, const Pose& T_world_sensor, const Pr
   const Eigen::Vector3f t = T_sensor_volume.translation().cast<float>();
   const Eigen::Vector3f step_x = R.col(0) * voxel, step_y = R.col(1) * voxel,
                         step_z = R.col(2) * voxel;
-  const float inv_trunc = 1.0f / volume.truncation();
-  const float min_sd = -volume.truncation();
-  const int max_weight = volume.config().max_weight;
+  const VoxelUpdate update{1.0f / volume.truncation(), -volume.truncation(),
+                           volume.config().max_weight};
   const bool with_color = volume.config().color;
 
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, slots.size(), 4),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                        const std::uint32_t slot = slots[i];
-                        VoxelBlock& block = volume.block(slot);
-                        ColorBlock* colors = with_color ? volume.color(slot) : nullptr;
-                        const VoxelIndex first = firstVoxel(volume.blockIndex(slot));
-                        const Eigen::Vector3f p0 = R * volume.centre(first) + t;
-                        auto update = [&](int offset, float sd, int pixel) {
-                          Voxel& v = block[static_cast<std::size_t>(offset)];
-                          if (colors != nullptr) {
-                            if (const std::uint8_t* rgb = projector.color(pixel))
-                              updateColor((*colors)[static_cast<std::size_t>(offset)], rgb,
-                                          std::min<int>(v.weight, max_weight - 1));
-                          }
-                          updateVoxel(v, std::min(sd * inv_trunc, 1.0f), max_weight);
-                        };
-                        int offset = 0;
-                        for (int z = 0; z < kBlockSide; ++z) {
-                          for (int y = 0; y < kBlockSide; ++y) {
-                            Eigen::Vector3f p = p0 + static_cast<float>(z) * step_z +
-                                                static_cast<float>(y) * step_y;
-                            if constexpr (ProjectsRows<Projector>) {
-                              std::array<float, kBlockSide> sd;
-                              std::array<int, kBlockSide> pixel;
-                              projector.measureRow(p, step_x, sd.data(), pixel.data());
-                              for (std::size_t x = 0; x < kBlockSide; ++x, ++offset)
-                                if (pixel[x] >= 0 && !(sd[x] < min_sd))
-                                  update(offset, sd[x], pixel[x]);
-                            } else {
-                              for (int x = 0; x < kBlockSide; ++x, ++offset, p += step_x) {
-                                float sd;
-                                int pixel;
-                                if (projector.measure(p, &sd, &pixel) && !(sd < min_sd))
-                                  update(offset, sd, pixel);
-                              }
-                            }
-                          }
-                        }
-                      }
-                    });
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, slots.size(), 4),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+          const std::uint32_t slot = slots[i];
+          VoxelBlock& block = volume.block(slot);
+          ColorBlock* colors = with_color ? volume.color(slot) : nullptr;
+          const VoxelIndex first = firstVoxel(volume.blockIndex(slot));
+          const BlockInSensor block_sensor{R * volume.centre(first) + t, step_x, step_y, step_z};
+          if constexpr (UpdatesBlocks<Projector>) {
+            if (colors == nullptr) {
+              projector.updateBlock(block_sensor, update, block);
+              continue;
+            }
+          }
+          int offset = 0;
+          for (int z = 0; z < kBlockSide; ++z)
+            for (int y = 0; y < kBlockSide; ++y) {
+              const Eigen::Vector3f row = block_sensor.rowStart(y, z);
+              for (int x = 0; x < kBlockSide; ++x, ++offset) {
+                float sd;
+                int pixel;
+                if (!projector.measure(BlockInSensor::along(row, step_x, x), &sd, &pixel) ||
+                    !(sd >= update.min_sd_m))
+                  continue;
+                Voxel& v = block[static_cast<std::size_t>(offset)];
+                if (colors != nullptr) {
+                  if (const std::uint8_t* rgb = projector.color(pixel))
+                    updateColor((*colors)[static_cast<std::size_t>(offset)], rgb,
+                                std::min<int>(v.weight, update.max_weight - 1));
+                }
+                updateVoxel(v, std::min(sd * update.inv_truncation, 1.0f), update.max_weight);
+              }
+            }
+        }
+      });
   markSeenThrough(volume, T_sensor_volume, projector, samples_sensor, T_volume_sensor);
 }
 

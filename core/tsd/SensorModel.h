@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -20,7 +21,17 @@ namespace sw {
 
 namespace detail {
 struct CylinderProjector;
-}
+
+// A cube-map pixel's plane n . p = d, sensor frame (core/tsd/CubeMap.h).
+struct CubePlane {
+  float nx = 0, ny = 0, nz = 0;
+  float d = std::numeric_limits<float>::quiet_NaN();  // NaN: nothing measured here
+  float signedDistance(const Eigen::Vector3f& p) const {
+    return nx * p.x() + ny * p.y() + nz * p.z() - d;
+  }
+};
+static_assert(sizeof(CubePlane) == 16);
+}  // namespace detail
 
 // Rays in the sensor frame: unit directions, each with its own origin (the camera centres of a
 // rig, the slice centres of the cylindrical model).
@@ -64,14 +75,8 @@ class SensorModel {
 // A point cloud in the sensor frame, measured from the sensor origin (a scanner or a lidar).
 // Integration sorts the points into a cube map of range images around the origin: six pinhole
 // faces of 90 degrees, with about 1.5 points per pixel whatever the scanner's density. Each
-// pixel keeps its mean point and a normal from its neighbours, and a voxel's signed distance is
-// taken to that plane (see detail::CubeProjector).
-struct CubeMapPixel {
-  Eigen::Vector3f point = Eigen::Vector3f::Zero();   // mean, sensor frame
-  Eigen::Vector3f normal = Eigen::Vector3f::Zero();  // towards the sensor; zero when unknown
-  int count = 0;
-};
-
+// pixel keeps the plane through its mean point, with a normal from its neighbours, and a voxel's
+// signed distance is taken to that plane (core/tsd/CubeMap.h).
 class PointsModel final : public SensorModel {
  public:
   explicit PointsModel(PointCloud points_sensor, float truncation_m = 0.06f);
@@ -85,8 +90,8 @@ class PointsModel final : public SensorModel {
 
  private:
   PointCloud points_;
-  int n_ = 0;  // pixels along a cube face edge
-  std::vector<CubeMapPixel> pixels_;
+  int n_ = 0;                                     // pixels along a cube face edge
+  std::vector<detail::CubePlane> planes_;         // 6 n^2, CubeMap.h
   std::vector<Eigen::Vector3f> samples_;          // mean points of the measured pixels
   std::vector<std::array<std::uint8_t, 3>> rgb_;  // per pixel when the points have colour
 };
