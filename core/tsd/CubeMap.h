@@ -84,6 +84,18 @@ void updateCubeBlockPortable(const CubeMap& map, const BlockInSensor& block_sens
 // Call only when cpuHasAvx2().
 void updateCubeBlockAvx2(const CubeMap& map, const BlockInSensor& block_sensor,
                          const VoxelUpdate& update, VoxelBlock& block);
+
+// The free-space state of the points first + k step, k < count (sensor frame), for
+// markFreeCells: 0 where no plane was measured, 2 where sd > margin, else 1.
+void classifyCubeRow(const CubeMap& map, const Eigen::Vector3f& first, const Eigen::Vector3f& step,
+                     int count, float margin, std::uint8_t* states);
+void classifyCubeRowPortable(const CubeMap& map, const Eigen::Vector3f& first,
+                             const Eigen::Vector3f& step, int count, float margin,
+                             std::uint8_t* states);
+void classifyCubeRowAvx2(const CubeMap& map, const Eigen::Vector3f& first,
+                         const Eigen::Vector3f& step, int count, float margin,
+                         std::uint8_t* states);
+
 bool cpuHasAvx2();
 
 }  // namespace sw::detail

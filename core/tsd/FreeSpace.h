@@ -80,14 +80,15 @@ class FreeSpaceMap {
   std::unordered_map<std::uint64_t, std::unique_ptr<FreeBrick>> bricks_;
 };
 
-// Marks the cells one frame saw through. `corner_state(p_volume)` is evaluated for cell corners
-// (volume frame) and returns 0 when the sensor measured nothing there, 1 when the corner lies
-// less than a truncation in front of the measurement (or behind it), 2 when it lies further in
-// front. Only cells inside [box_min, box_max] (volume frame) are visited. Parallel over corner
-// layers; the map is updated serially, so the result does not depend on the thread count.
-template <class CornerState>
+// Marks the cells one frame saw through. `corner_states(first, step, count, states)` fills
+// states[k] for the cell corner first + k step (volume frame; a row of corners along x): 0 when
+// the sensor measured nothing there, 1 when the corner lies less than a truncation in front of
+// the measurement (or behind it), 2 when it lies further in front. Only cells inside [box_min,
+// box_max] (volume frame) are visited. Parallel over corner layers; the map is updated serially,
+// so the result does not depend on the thread count.
+template <class CornerStates>
 void markFreeCells(FreeSpaceMap& map, float voxel_size, const Eigen::Vector3f& box_min,
-                   const Eigen::Vector3f& box_max, CornerState&& corner_state);
+                   const Eigen::Vector3f& box_max, CornerStates&& corner_states);
 
 }  // namespace sw
 

@@ -65,6 +65,10 @@ struct CubeProjector {
     *pixel = index;
     return true;
   }
+  void classifyRow(const Eigen::Vector3f& first, const Eigen::Vector3f& step, int count,
+                   float margin, std::uint8_t* states) const {
+    classifyCubeRow(map, first, step, count, margin, states);
+  }
   void updateBlock(const BlockInSensor& block_sensor, const VoxelUpdate& update,
                    VoxelBlock& block) const {
     updateCubeBlock(map, block_sensor, update, block);

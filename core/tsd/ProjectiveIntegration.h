@@ -17,6 +17,10 @@
 //     sensor frame along the sensor's own metric, and the pixel that measured it;
 //   const std::uint8_t* color(int pixel) const;  // RGB of that pixel, nullptr without colour.
 // and may provide
+//   void classifyRow(const Eigen::Vector3f& first, const Eigen::Vector3f& step, int count,
+//                    float margin, std::uint8_t* states) const;
+//     for the points first + k step (pointAlong, sensor frame), 0 where measure() fails, 2 where
+//     sd > margin, else 1: the free-space corners of markSeenThrough, a row at a time;
 //   void updateBlock(const BlockInSensor& block_sensor, const VoxelUpdate& update,
 //                    VoxelBlock& block) const;
 //     the whole update of one block without colour, the same as the loop below would do with
@@ -47,6 +51,13 @@ struct VoxelUpdate {
   int max_weight = 0;
 };
 
+// start + k step, evaluated so, in every implementation of a row.
+inline Eigen::Vector3f pointAlong(const Eigen::Vector3f& start, const Eigen::Vector3f& step,
+                                  int k) {
+  const auto f = static_cast<float>(k);
+  return {start.x() + f * step.x(), start.y() + f * step.y(), start.z() + f * step.z()};
+}
+
 // A block's voxel centres in the sensor frame: voxel (x, y, z) of the block is at
 // p0 + z step_z + y step_y + x step_x, evaluated in that order (rowStart, then the row).
 struct BlockInSensor {
@@ -56,10 +67,11 @@ struct BlockInSensor {
     return {p0.x() + fz * step_z.x() + fy * step_y.x(), p0.y() + fz * step_z.y() + fy * step_y.y(),
             p0.z() + fz * step_z.z() + fy * step_y.z()};
   }
-  static Eigen::Vector3f along(const Eigen::Vector3f& row, const Eigen::Vector3f& step, int x) {
-    const auto fx = static_cast<float>(x);
-    return {row.x() + fx * step.x(), row.y() + fx * step.y(), row.z() + fx * step.z()};
-  }
+};
+
+template <class Projector>
+concept ClassifiesRows = requires(const Projector& p, const Eigen::Vector3f& v, std::uint8_t* s) {
+  p.classifyRow(v, v, 1, 0.0f, s);
 };
 
 template <class Projector>
@@ -207,11 +219,20 @@ void markSeenThrough(TsdVolume& volume, const Pose& T_sensor_volume, const Proje
   const Eigen::Vector3f t = T_sensor_volume.translation().cast<float>();
   const float margin = volume.truncation();
   markFreeCells(volume.freeSpace(), volume.voxelSize(), box_min, box_max,
-                [&](const Eigen::Vector3f& p_volume) -> std::uint8_t {
-                  float sd;
-                  int pixel;
-                  if (!projector.measure(R * p_volume + t, &sd, &pixel)) return 0;
-                  return sd > margin ? 2 : 1;
+                [&](const Eigen::Vector3f& first_volume, const Eigen::Vector3f& step_volume,
+                    int count, std::uint8_t* states) {
+                  const Eigen::Vector3f first = R * first_volume + t, step = R * step_volume;
+                  if constexpr (ClassifiesRows<Projector>) {
+                    projector.classifyRow(first, step, count, margin, states);
+                  } else {
+                    for (int k = 0; k < count; ++k) {
+                      float sd;
+                      int pixel;
+                      states[k] = !projector.measure(pointAlong(first, step, k), &sd, &pixel)
+                                      ? 0
+                                      : (sd > margin ? 2 : 1);
+                    }
+                  }
                 });
 }
 
@@ -254,7 +275,7 @@ void integrateProjective(TsdVolume& volume, const Pose& T_world_sensor, const Pr
               for (int x = 0; x < kBlockSide; ++x, ++offset) {
                 float sd;
                 int pixel;
-                if (!projector.measure(BlockInSensor::along(row, step_x, x), &sd, &pixel) ||
+                if (!projector.measure(pointAlong(row, step_x, x), &sd, &pixel) ||
                     !(sd >= update.min_sd_m))
                   continue;
                 Voxel& v = block[static_cast<std::size_t>(offset)];

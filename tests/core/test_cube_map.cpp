@@ -70,6 +70,29 @@ TEST(CubeMap, Avx2UpdatesBlocksAsThePortableCodeDoes) {
   EXPECT_GT(changed, compared / 5);
 }
 
+TEST(CubeMap, Avx2ClassifiesFreeSpaceCornersAsThePortableCodeDoes) {
+  if (!cpuHasAvx2()) GTEST_SKIP() << "this CPU has no AVX2";
+  std::mt19937 rng(11);
+  std::array<std::size_t, 3> counts{};
+  for (int trial = 0; trial < 400; ++trial) {
+    const Scene scene = randomScene(rng);
+    const CubeMap map{scene.planes.data(), scene.n};
+    VoxelBlock unused;
+    const BlockInSensor row = randomBlock(rng, &unused);
+    const int count = 1 + trial % 37;  // runs of eight and a rest
+    std::vector<std::uint8_t> portable(static_cast<std::size_t>(count), 9), avx2 = portable;
+    classifyCubeRowPortable(map, row.p0, row.step_x * 4.0f, count, 0.06f, portable.data());
+    classifyCubeRowAvx2(map, row.p0, row.step_x * 4.0f, count, 0.06f, avx2.data());
+    ASSERT_EQ(portable, avx2) << "trial " << trial;
+    for (std::uint8_t s : portable) {
+      ASSERT_LE(s, 2);
+      ++counts[s];
+    }
+  }
+  for (std::size_t c : counts)
+    EXPECT_GT(c, 500u);  // every state came up
+}
+
 TEST(CubeMap, AVoxelTakesThePlaneDistanceOfItsPixel) {
   // One plane for every pixel: the wall x = 2 m, seen from the origin. A block on the x axis
   // straddles it; its voxels get (2 - x) / truncation, clamped to 1, and those more than a
