@@ -144,14 +144,25 @@ __attribute__((target("avx2"))) void updateCubeBlockAvx2(const CubeMap& map, con
   const __m256i low16 = _mm256_set1_epi32(0xffff), one_i = _mm256_set1_epi32(1);
   const __m256i max_weight = _mm256_set1_epi32(u.max_weight);
 
+  // Most blocks lie inside one face's cone: then every row does, and is not checked.
+  constexpr int kLast = kBlockSide - 1;
+  int block_face = interiorFace(b.p0);
+  for (int k = 1; k < 8 && block_face >= 0; ++k)
+    if (interiorFace(pointAlong(b.rowStart((k & 2) != 0 ? kLast : 0, (k & 4) != 0 ? kLast : 0),
+                                b.step_x, (k & 1) != 0 ? kLast : 0)) != block_face)
+      block_face = -1;
+
   Voxel* row = block.data();
   for (int z = 0; z < kBlockSide; ++z)
     for (int y = 0; y < kBlockSide; ++y, row += kBlockSide) {
       const Eigen::Vector3f start = b.rowStart(y, z);
-      const int face = interiorFace(start);
-      if (face < 0 || interiorFace(pointAlong(start, b.step_x, kBlockSide - 1)) != face) {
-        updateRowPortable(map, start, b.step_x, u, row);
-        continue;
+      int face = block_face;
+      if (face < 0) {
+        face = interiorFace(start);
+        if (face < 0 || interiorFace(pointAlong(start, b.step_x, kLast)) != face) {
+          updateRowPortable(map, start, b.step_x, u, row);
+          continue;
+        }
       }
       __m256 p[3];
       pointsAlong(start, offset, p);

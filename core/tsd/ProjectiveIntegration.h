@@ -114,6 +114,47 @@ void forEachBlockOnSegment(const Eigen::Vector3f& a, const Eigen::Vector3f& b, f
   }
 }
 
+// A set of packed block keys (open addressing): the bands of neighbouring samples cross mostly
+// the same blocks, so collecting them in a set keeps the sort below to the distinct ones.
+class BlockKeySet {
+ public:
+  BlockKeySet() : slots_(kInitial, kEmpty) {}
+  void insert(std::uint64_t key) {
+    for (std::size_t i = hash(key);; i = (i + 1) & (slots_.size() - 1)) {
+      if (slots_[i] == key) return;
+      if (slots_[i] == kEmpty) {
+        slots_[i] = key;
+        if (2 * ++size_ > slots_.size()) grow();
+        return;
+      }
+    }
+  }
+  template <class F>
+  void forEach(F&& f) const {
+    for (std::uint64_t k : slots_)
+      if (k != kEmpty) f(k);
+  }
+  std::size_t size() const { return size_; }
+
+ private:
+  static constexpr std::uint64_t kEmpty = ~0ull;  // no packed index has every bit set
+  static constexpr std::size_t kInitial = 4096;
+  std::size_t hash(std::uint64_t key) const {
+    return static_cast<std::size_t>((key * 0x9e3779b97f4a7c15ull) >> shift_);
+  }
+  void grow() {
+    std::vector<std::uint64_t> old(slots_.size() * 2, kEmpty);
+    old.swap(slots_);
+    --shift_;
+    size_ = 0;
+    for (std::uint64_t k : old)
+      if (k != kEmpty) insert(k);
+  }
+  std::vector<std::uint64_t> slots_;
+  std::size_t size_ = 0;
+  int shift_ = 64 - 12;  // log2(kInitial) bits of hash
+};
+
 // The blocks that the bands of the samples cross, allocated in sorted order; their slots.
 inline std::vector<std::uint32_t> allocateBands(TsdVolume& volume, const Pose& T_volume_sensor,
                                                 std::span<const Eigen::Vector3f> samples_sensor,
@@ -124,19 +165,17 @@ inline std::vector<std::uint32_t> allocateBands(TsdVolume& volume, const Pose& T
   const float behind = volume.truncation();
   const float voxel = volume.voxelSize();
 
-  tbb::enumerable_thread_specific<std::vector<std::uint64_t>> local_keys;
+  tbb::enumerable_thread_specific<BlockKeySet> local_keys;
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, samples_sensor.size(), 4096),
                     [&](const tbb::blocked_range<std::size_t>& range) {
-                      std::vector<std::uint64_t>& keys = local_keys.local();
-                      std::array<std::uint64_t, 4> recent{~0ull, ~0ull, ~0ull, ~0ull};
-                      std::size_t next = 0;
+                      BlockKeySet& keys = local_keys.local();
+                      std::uint64_t last = ~0ull;
                       auto emit = [&](const BlockIndex& b) {
                         if (!inPackableRange(b)) return;
                         const std::uint64_t key = packBlockIndex(b);
-                        for (std::uint64_t r : recent)
-                          if (r == key) return;
-                        recent[next++ & 3] = key;
-                        keys.push_back(key);
+                        if (key == last) return;
+                        last = key;
+                        keys.insert(key);
                       };
                       for (std::size_t i = range.begin(); i != range.end(); ++i) {
                         const Eigen::Vector3f& p = samples_sensor[i];
@@ -152,8 +191,8 @@ inline std::vector<std::uint32_t> allocateBands(TsdVolume& volume, const Pose& T
                       }
                     });
   std::vector<std::uint64_t> keys;
-  for (const auto& k : local_keys)
-    keys.insert(keys.end(), k.begin(), k.end());
+  for (const BlockKeySet& k : local_keys)
+    k.forEach([&](std::uint64_t key) { keys.push_back(key); });
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   std::vector<std::uint32_t> slots;
