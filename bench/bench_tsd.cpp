@@ -254,10 +254,15 @@ void BM_Raycast100k(benchmark::State& state) {
   const Stretch& s = denseStretch();
   const std::size_t mid = s.clouds.size() / 2;
   const sw::RaySet rays = denseModels(voxel_mm).models[mid].rays();
+  // reuse 1: one result for every call, as the alignment keeps one between its stages;
+  // reuse 0: a fresh result a call, whose first touch costs page faults.
+  const bool reuse = state.range(2) != 0;
   std::size_t hits = 0;
+  sw::RaycastResult r;
   for (auto _ : state) {
     runWith(threads, [&] {
-      const sw::RaycastResult r = sw::raycast(volume, s.T_world_sensor[mid], rays);
+      if (!reuse) r = {};
+      sw::raycast(volume, s.T_world_sensor[mid], rays, {}, r);
       hits = r.hits;
       benchmark::DoNotOptimize(r.range_m.data());
     });
@@ -343,9 +348,11 @@ BENCHMARK(BM_AllocateBands100k)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_Raycast100k)
-    ->ArgNames({"voxel_mm", "threads"})
-    ->Args({20, 1})
-    ->Args({20, 2})
+    ->ArgNames({"voxel_mm", "threads", "reuse"})
+    ->Args({20, 1, 1})
+    ->Args({20, 1, 0})
+    ->Args({20, 2, 1})
+    ->Args({20, 2, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_FuseMemory20m)

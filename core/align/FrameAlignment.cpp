@@ -31,10 +31,10 @@ Measurements thinned(const Measurements& all, std::size_t max_rays) {
 }
 
 // Pairs each measurement whose ray hits the model with the plane there; with window > 0 each
-// ray is marched only within `window` of its measured range.
+// ray is marched only within `window` of its measured range. `cast` is scratch memory.
 std::vector<PlaneMatch> associate(const TsdVolume& model, const Measurements& m,
                                   const Pose& T_world_sensor, double min_cos_incidence,
-                                  double window) {
+                                  double window, RaycastResult& cast) {
   RaycastConfig rc;
   std::vector<float> start, end;
   if (window > 0) {
@@ -48,7 +48,7 @@ std::vector<PlaneMatch> associate(const TsdVolume& model, const Measurements& m,
     rc.start_range_m = start;
     rc.end_range_m = end;
   }
-  const RaycastResult cast = raycast(model, T_world_sensor, m.rays, rc);
+  raycast(model, T_world_sensor, m.rays, rc, cast);
   const Eigen::Matrix3f R = T_world_sensor.linear().cast<float>();
   std::vector<PlaneMatch> matches;
   matches.reserve(cast.hits);
@@ -252,6 +252,7 @@ FrameAlignment alignFrame(const TsdVolume& model, const Measurements& measuremen
   Pose T = prior.T_world_sensor;
   double previous_width = 0;
   std::vector<PlaneMatch> matches;
+  RaycastResult cast;  // reused by every stage
   Lever lever;
   double width = 0, sigma = config.min_noise_m;
   bool search_ran = false;
@@ -260,7 +261,7 @@ FrameAlignment alignFrame(const TsdVolume& model, const Measurements& measuremen
     const Measurements m = thinned(measurements, stage.max_rays);
     out.rays = m.size();
     // Once the search has run, the pose is centimetres from right: march only near each range.
-    matches = associate(model, m, T, min_cos, search_ran ? config.ray_window_m : 0.0);
+    matches = associate(model, m, T, min_cos, search_ran ? config.ray_window_m : 0.0, cast);
     out.matches = matches.size();
     lever = leverOf(matches, T, 1e-3);
     width = stage.kernel_width_m;

@@ -520,20 +520,26 @@ std::vector<std::uint32_t> coherentOrder(const RaySet& rays) {
 
 RaycastResult raycast(const TsdVolume& volume, const Pose& T_world_sensor, const RaySet& rays,
                       const RaycastConfig& config) {
+  RaycastResult result;
+  raycast(volume, T_world_sensor, rays, config, result);
+  return result;
+}
+
+void raycast(const TsdVolume& volume, const Pose& T_world_sensor, const RaySet& rays,
+             const RaycastConfig& config, RaycastResult& result) {
   const std::size_t n = rays.size();
   constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-  RaycastResult result;
+  const bool windowed = !config.start_range_m.empty();
+  if (windowed && (config.start_range_m.size() != n || config.end_range_m.size() != n))
+    throw std::invalid_argument("raycast: per-ray windows need one start and one end per ray");
   result.hit.assign(n, 0);
   result.range_m.assign(n, kNaN);
   // Eigen vectors are left uninitialised here and written once below, hit or not: the page
-  // faults of first touch are most of what these 6.5 bytes per ray cost.
+  // faults of first touch are most of what these 65 bytes a ray cost on fresh memory.
   result.points_sensor.resize(n);
   result.normals_sensor.resize(n);
   result.points_world.resize(n);
   result.normals_world.resize(n);
-  const bool windowed = !config.start_range_m.empty();
-  if (windowed && (config.start_range_m.size() != n || config.end_range_m.size() != n))
-    throw std::invalid_argument("raycast: per-ray windows need one start and one end per ray");
 
   const float max_range = config.max_range_m > 0 ? config.max_range_m : rays.max_range_m;
   const Pose T_volume_sensor = volume.T_volume_world() * T_world_sensor;
@@ -589,7 +595,6 @@ RaycastResult raycast(const TsdVolume& volume, const Pose& T_world_sensor, const
         }
       });
   result.hits = static_cast<std::size_t>(std::count(result.hit.begin(), result.hit.end(), 1));
-  return result;
 }
 
 }  // namespace sw

@@ -40,5 +40,10 @@ struct RaycastResult {
 
 RaycastResult raycast(const TsdVolume& volume, const Pose& T_world_sensor, const RaySet& rays,
                       const RaycastConfig& config = {});
+// The same into `result`, reusing its memory. A caller that casts again and again (an alignment
+// iteration, a benchmark) keeps one result: 65 bytes a ray of fresh memory a call are otherwise
+// a large part of the cost, in page faults.
+void raycast(const TsdVolume& volume, const Pose& T_world_sensor, const RaySet& rays,
+             const RaycastConfig& config, RaycastResult& result);
 
 }  // namespace sw
