@@ -457,7 +457,15 @@ class TestJobs : public QObject {
     monitor.start();
     runner.startWithResult(
         QStringLiteral("Fusing the reference"),
-        [campaign](sw::Progress& p) { return sw::fuseCampaign(campaign, sw::FuseConfig{}, p); },
+        [campaign](sw::Progress& p) {
+          // Fused again until the job has run half a second, so that the measurement means
+          // something however fast fusion gets.
+          const auto start = std::chrono::steady_clock::now();
+          sw::FuseResult r = sw::fuseCampaign(campaign, sw::FuseConfig{}, p);
+          while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(500))
+            r = sw::fuseCampaign(campaign, sw::FuseConfig{}, p);
+          return r;
+        },
         [&](sw::FuseResult r) {
           done_at = monitor.elapsedMs();
           frames = r.frames;
