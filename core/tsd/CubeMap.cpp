@@ -2,7 +2,7 @@
 #include "core/tsd/CubeMap.h"
 
 #if defined(__x86_64__) || defined(__i386__)
-#include <immintrin.h>
+#include "core/tsd/VoxelUpdateAvx2.h"
 #define SHAFTWATCH_HAVE_X86 1
 #endif
 
@@ -111,38 +111,16 @@ __attribute__((target("avx2"))) inline __m256 planeDistances(const CubeMap& map,
       d);
 }
 
-// Eight points start + k step (pointAlong).
-__attribute__((target("avx2"))) inline void pointsAlong(const Eigen::Vector3f& start,
-                                                        const __m256 (&offset)[3], __m256 (&p)[3]) {
-  p[0] = _mm256_add_ps(_mm256_set1_ps(start.x()), offset[0]);
-  p[1] = _mm256_add_ps(_mm256_set1_ps(start.y()), offset[1]);
-  p[2] = _mm256_add_ps(_mm256_set1_ps(start.z()), offset[2]);
-}
-
-// k step for k = 0 .. 7.
-__attribute__((target("avx2"))) inline void laneOffsets(const Eigen::Vector3f& step,
-                                                        __m256 (&offset)[3]) {
-  const __m256 lane = _mm256_setr_ps(0, 1, 2, 3, 4, 5, 6, 7);
-  for (int i = 0; i < 3; ++i)
-    offset[i] = _mm256_mul_ps(lane, _mm256_set1_ps(step[i]));
-}
-
 }  // namespace
 
-// The same arithmetic as updateAt and updateVoxel, in the same order and without fused
-// multiply-adds, eight lanes at a time, so the voxels come out the same to the bit.
+// The same arithmetic as updateAt, in the same order and without fused multiply-adds, eight
+// lanes at a time, so the voxels come out the same to the bit.
 __attribute__((target("avx2"))) void updateCubeBlockAvx2(const CubeMap& map, const BlockInSensor& b,
                                                          const VoxelUpdate& u, VoxelBlock& block) {
   static_assert(kBlockSide == 8, "one AVX2 register per block row");
-  static_assert(sizeof(Voxel) == 4 && offsetof(Voxel, tsd_q) == 0 && offsetof(Voxel, weight) == 2);
   __m256 offset[3];
-  laneOffsets(b.step_x, offset);
-  const __m256 one = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();
-  const __m256 min_sd = _mm256_set1_ps(u.min_sd_m), inv_trunc = _mm256_set1_ps(u.inv_truncation);
-  const __m256 scale = _mm256_set1_ps(Voxel::kScale), neg_scale = _mm256_set1_ps(-Voxel::kScale);
-  const __m256 round_up = _mm256_set1_ps(0.5f), round_down = _mm256_set1_ps(-0.5f);
-  const __m256i low16 = _mm256_set1_epi32(0xffff), one_i = _mm256_set1_epi32(1);
-  const __m256i max_weight = _mm256_set1_epi32(u.max_weight);
+  laneOffsetsAvx2(b.step_x, offset);
+  const __m256 min_sd = _mm256_set1_ps(u.min_sd_m);
 
   // Most blocks lie inside one face's cone: then every row does, and is not checked.
   constexpr int kLast = kBlockSide - 1;
@@ -165,29 +143,10 @@ __attribute__((target("avx2"))) void updateCubeBlockAvx2(const CubeMap& map, con
         }
       }
       __m256 p[3];
-      pointsAlong(start, offset, p);
+      pointsAlongAvx2(start, offset, p);
       const __m256 sd = planeDistances(map, face, p);
       const __m256 take = _mm256_cmp_ps(sd, min_sd, _CMP_GE_OQ);  // false for NaN
-      if (_mm256_movemask_ps(take) == 0) continue;
-      const __m256 tsd = _mm256_min_ps(_mm256_mul_ps(sd, inv_trunc), one);
-
-      auto* bits = reinterpret_cast<__m256i*>(row);
-      const __m256i v = _mm256_loadu_si256(bits);
-      const __m256i tsd_q = _mm256_srai_epi32(_mm256_slli_epi32(v, 16), 16);
-      const __m256i weight = _mm256_srli_epi32(v, 16);
-      const __m256i weight_plus = _mm256_add_epi32(weight, one_i);
-      const __m256 avg = _mm256_div_ps(
-          _mm256_add_ps(_mm256_mul_ps(_mm256_cvtepi32_ps(tsd_q), _mm256_cvtepi32_ps(weight)),
-                        _mm256_mul_ps(tsd, scale)),
-          _mm256_cvtepi32_ps(weight_plus));
-      const __m256 clamped = _mm256_min_ps(_mm256_max_ps(avg, neg_scale), scale);
-      const __m256 rounded = _mm256_add_ps(
-          clamped,
-          _mm256_blendv_ps(round_down, round_up, _mm256_cmp_ps(clamped, zero, _CMP_GE_OQ)));
-      const __m256i new_tsd = _mm256_and_si256(_mm256_cvttps_epi32(rounded), low16);
-      const __m256i new_weight = _mm256_min_epi32(weight_plus, max_weight);
-      const __m256i updated = _mm256_or_si256(_mm256_slli_epi32(new_weight, 16), new_tsd);
-      _mm256_storeu_si256(bits, _mm256_blendv_epi8(v, updated, _mm256_castps_si256(take)));
+      if (_mm256_movemask_ps(take) != 0) updateVoxelsAvx2(row, sd, take, u);
     }
 }
 
@@ -196,7 +155,7 @@ __attribute__((target("avx2"))) void classifyCubeRowAvx2(const CubeMap& map,
                                                          const Eigen::Vector3f& step, int count,
                                                          float margin, std::uint8_t* states) {
   __m256 offset[3];
-  laneOffsets(step, offset);
+  laneOffsetsAvx2(step, offset);
   const __m256 margin_v = _mm256_set1_ps(margin);
   int k = 0;
   for (; k + 8 <= count; k += 8) {
@@ -207,7 +166,7 @@ __attribute__((target("avx2"))) void classifyCubeRowAvx2(const CubeMap& map,
       continue;
     }
     __m256 p[3];
-    pointsAlong(start, offset, p);
+    pointsAlongAvx2(start, offset, p);
     const __m256 sd = planeDistances(map, face, p);
     const int measured = _mm256_movemask_ps(_mm256_cmp_ps(sd, sd, _CMP_ORD_Q));
     const int through = _mm256_movemask_ps(_mm256_cmp_ps(sd, margin_v, _CMP_GT_OQ));

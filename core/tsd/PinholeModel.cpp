@@ -2,6 +2,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/tsd/PinholeKernel.h"
 #include "core/tsd/ProjectiveIntegration.h"
 #include "core/tsd/SensorModel.h"
 
@@ -9,29 +10,15 @@ namespace sw {
 namespace {
 
 struct PinholeProjector {
-  const float* depth;
+  detail::PinholeImage image;
   const std::uint8_t* rgb;  // may be null
-  int width, height;
-  float fx, fy, cx, cy;
 
   bool measure(const Eigen::Vector3f& p_camera, float* sd, int* pixel) const {
-    const float z = p_camera.z();
-    if (!(z > 1e-4f)) return false;
-    const float inv_z = 1.0f / z;
-    const float u = fx * p_camera.x() * inv_z + cx;
-    const float v = fy * p_camera.y() * inv_z + cy;
-    // Integer coordinates are pixel centres (docs/tiff3d.md): round to the nearest pixel.
-    if (!(u > -0.5f && v > -0.5f && u < static_cast<float>(width) - 0.5f &&
-          v < static_cast<float>(height) - 0.5f))
-      return false;
-    const int col = static_cast<int>(u + 0.5f), row = static_cast<int>(v + 0.5f);
-    const int index = row * width + col;
-    const float d = depth[index];
-    if (!(d > 0)) return false;  // 0 or NaN: no measurement
-    // Depth is z-depth; the signed distance is taken along the ray (METHOD.md).
-    *sd = (d - z) * p_camera.norm() * inv_z;
-    *pixel = index;
-    return true;
+    return image.measure(p_camera, sd, pixel);
+  }
+  void updateBlock(const detail::BlockInSensor& block_camera, const detail::VoxelUpdate& update,
+                   VoxelBlock& block) const {
+    detail::updatePinholeBlock(image, block_camera, update, block);
   }
   const std::uint8_t* color(int pixel) const {
     return rgb == nullptr ? nullptr : rgb + 3 * static_cast<std::ptrdiff_t>(pixel);
@@ -114,14 +101,10 @@ std::vector<Eigen::Vector3f> PinholeModel::allocationSamples(const TsdVolume& vo
 
 void PinholeModel::integrate(TsdVolume& volume, const Pose& T_world_sensor) const {
   const std::vector<Eigen::Vector3f> samples_camera = allocationSamples(volume);
-  const PinholeProjector projector{depth_.data(),
-                                   rgb_.empty() ? nullptr : rgb_.data(),
-                                   k_.width,
-                                   k_.height,
-                                   static_cast<float>(k_.fx),
-                                   static_cast<float>(k_.fy),
-                                   static_cast<float>(k_.cx),
-                                   static_cast<float>(k_.cy)};
+  const PinholeProjector projector{
+      {depth_.data(), k_.width, k_.height, static_cast<float>(k_.fx), static_cast<float>(k_.fy),
+       static_cast<float>(k_.cx), static_cast<float>(k_.cy)},
+      rgb_.empty() ? nullptr : rgb_.data()};
   detail::integrateProjective(volume, T_world_sensor * T_sensor_camera_, projector, samples_camera,
                               false);
 }

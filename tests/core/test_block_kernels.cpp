@@ -1,12 +1,14 @@
-// The block update through a cube map: the AVX2 variant gives the portable one's voxels to the
-// bit, and both do what the running average says.
+// The block updates of the cube map (PointsModel) and of a pinhole depth image: the AVX2 variants
+// give the portable ones' voxels to the bit, and both do what the running average says.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "core/tsd/CubeMap.h"
+#include "core/tsd/PinholeKernel.h"
 
 namespace sw::detail {
 namespace {
@@ -91,6 +93,36 @@ TEST(CubeMap, Avx2ClassifiesFreeSpaceCornersAsThePortableCodeDoes) {
   }
   for (std::size_t c : counts)
     EXPECT_GT(c, 500u);  // every state came up
+}
+
+TEST(PinholeKernel, Avx2UpdatesBlocksAsThePortableCodeDoes) {
+  if (!cpuHasAvx2()) GTEST_SKIP() << "this CPU has no AVX2";
+  std::mt19937 rng(5);
+  // A 64 x 48 depth image of 1 to 4 m with holes (0) and a few NaN, wide enough (fx 40) that
+  // the random blocks fall inside, outside and across its edges and behind the camera.
+  constexpr int kWidth = 64, kHeight = 48;
+  std::uniform_real_distribution<float> depth(1, 4), coin(0, 1);
+  std::vector<float> image(kWidth * kHeight);
+  for (float& d : image) {
+    const float c = coin(rng);
+    d = c < 0.1f ? 0.0f : (c < 0.12f ? std::numeric_limits<float>::quiet_NaN() : depth(rng));
+  }
+  const PinholeImage camera{image.data(), kWidth, kHeight, 40, 40, 31.5f, 23.5f};
+  const VoxelUpdate update{1.0f / 0.06f, -0.06f, 32};
+  std::size_t changed = 0, compared = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    VoxelBlock before;
+    const BlockInSensor block = randomBlock(rng, &before);
+    VoxelBlock portable = before, avx2 = before;
+    updatePinholeBlockPortable(camera, block, update, portable);
+    updatePinholeBlockAvx2(camera, block, update, avx2);
+    for (std::size_t i = 0; i < portable.size(); ++i) {
+      ASSERT_EQ(portable[i], avx2[i]) << "trial " << trial << ", voxel " << i;
+      changed += portable[i] == before[i] ? 0 : 1;
+    }
+    compared += portable.size();
+  }
+  EXPECT_GT(changed, compared / 50);  // 2.9 % of the voxels: most blocks miss the image
 }
 
 TEST(CubeMap, AVoxelTakesThePlaneDistanceOfItsPixel) {
