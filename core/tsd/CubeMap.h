@@ -11,8 +11,9 @@
 //
 // The voxel update of a whole block is the hot loop of fusing a scan (docs/performance.md). It
 // has two implementations that give the same voxels to the bit: portable C++, and AVX2, which
-// takes the 8 voxels of a block row at once (one division per coordinate, the planes gathered)
-// when the row lies inside one face. The AVX2 one is used when the CPU has it.
+// takes the 8 voxels of a block row at once (the planes read with 16-byte loads and transposed,
+// which is cheaper than gathers here) when the row lies inside one face. The AVX2 one is used
+// when the CPU has it (cpuHasAvx2); the build itself stays x86-64 baseline.
 
 #include <Eigen/Core>
 #include <algorithm>

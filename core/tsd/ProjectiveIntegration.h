@@ -134,7 +134,6 @@ class BlockKeySet {
     for (std::uint64_t k : slots_)
       if (k != kEmpty) f(k);
   }
-  std::size_t size() const { return size_; }
 
  private:
   static constexpr std::uint64_t kEmpty = ~0ull;  // no packed index has every bit set
