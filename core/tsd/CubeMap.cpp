@@ -176,6 +176,25 @@ __attribute__((target("avx2"))) void classifyCubeRowAvx2(const CubeMap& map,
   classifyPortable(map, pointAlong(first, step, k), step, count - k, margin, states + k);
 }
 
+#else
+
+bool cpuHasAvx2() {
+  return false;
+}
+void updateCubeBlockAvx2(const CubeMap& map, const BlockInSensor& b, const VoxelUpdate& u,
+                         VoxelBlock& block) {
+  updateCubeBlockPortable(map, b, u, block);
+}
+
+void classifyCubeRowAvx2(const CubeMap& map, const Eigen::Vector3f& first,
+                         const Eigen::Vector3f& step, int count, float margin,
+                         std::uint8_t* states) {
+  classifyCubeRowPortable(map, first, step, count, margin, states);
+}
+
+#endif
+
+// The dispatchers; cpuHasAvx2() is false off x86.
 void updateCubeBlock(const CubeMap& map, const BlockInSensor& b, const VoxelUpdate& u,
                      VoxelBlock& block) {
   if (cpuHasAvx2())
@@ -191,31 +210,5 @@ void classifyCubeRow(const CubeMap& map, const Eigen::Vector3f& first, const Eig
   else
     classifyCubeRowPortable(map, first, step, count, margin, states);
 }
-
-#else
-
-bool cpuHasAvx2() {
-  return false;
-}
-void updateCubeBlockAvx2(const CubeMap& map, const BlockInSensor& b, const VoxelUpdate& u,
-                         VoxelBlock& block) {
-  updateCubeBlockPortable(map, b, u, block);
-}
-void updateCubeBlock(const CubeMap& map, const BlockInSensor& b, const VoxelUpdate& u,
-                     VoxelBlock& block) {
-  updateCubeBlockPortable(map, b, u, block);
-}
-
-void classifyCubeRowAvx2(const CubeMap& map, const Eigen::Vector3f& first,
-                         const Eigen::Vector3f& step, int count, float margin,
-                         std::uint8_t* states) {
-  classifyCubeRowPortable(map, first, step, count, margin, states);
-}
-void classifyCubeRow(const CubeMap& map, const Eigen::Vector3f& first, const Eigen::Vector3f& step,
-                     int count, float margin, std::uint8_t* states) {
-  classifyCubeRowPortable(map, first, step, count, margin, states);
-}
-
-#endif
 
 }  // namespace sw::detail

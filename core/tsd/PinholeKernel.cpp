@@ -73,6 +73,16 @@ __attribute__((target("avx2"))) void updatePinholeBlockAvx2(const PinholeImage& 
     }
 }
 
+#else
+
+void updatePinholeBlockAvx2(const PinholeImage& image, const BlockInSensor& b, const VoxelUpdate& u,
+                            VoxelBlock& block) {
+  updatePinholeBlockPortable(image, b, u, block);
+}
+
+#endif
+
+// cpuHasAvx2() is false off x86.
 void updatePinholeBlock(const PinholeImage& image, const BlockInSensor& b, const VoxelUpdate& u,
                         VoxelBlock& block) {
   if (cpuHasAvx2())
@@ -80,18 +90,5 @@ void updatePinholeBlock(const PinholeImage& image, const BlockInSensor& b, const
   else
     updatePinholeBlockPortable(image, b, u, block);
 }
-
-#else
-
-void updatePinholeBlockAvx2(const PinholeImage& image, const BlockInSensor& b, const VoxelUpdate& u,
-                            VoxelBlock& block) {
-  updatePinholeBlockPortable(image, b, u, block);
-}
-void updatePinholeBlock(const PinholeImage& image, const BlockInSensor& b, const VoxelUpdate& u,
-                        VoxelBlock& block) {
-  updatePinholeBlockPortable(image, b, u, block);
-}
-
-#endif
 
 }  // namespace sw::detail
