@@ -11,9 +11,7 @@ namespace {
 
 // One voxel, as both variants do it outside a face's interior.
 inline void updateAt(const CubeMap& map, const Eigen::Vector3f& p, const VoxelUpdate& u, Voxel& v) {
-  const CubeCoord c = cubeCoord(p, map.n);
-  if (c.face < 0) return;
-  const float sd = map.planes[pixelIndex(c, map.n)].signedDistance(p);
+  const float sd = map.signedDistance(p);
   // NaN (no plane) fails the comparison.
   if (sd >= u.min_sd_m) updateVoxel(v, std::min(sd * u.inv_truncation, 1.0f), u.max_weight);
 }
@@ -30,10 +28,7 @@ inline void classifyPortable(const CubeMap& map, const Eigen::Vector3f& start,
                              const Eigen::Vector3f& step, int count, float margin,
                              std::uint8_t* states) {
   for (int k = 0; k < count; ++k) {
-    const Eigen::Vector3f p = pointAlong(start, step, k);
-    const CubeCoord c = cubeCoord(p, map.n);
-    const float sd = c.face < 0 ? std::numeric_limits<float>::quiet_NaN()
-                                : map.planes[pixelIndex(c, map.n)].signedDistance(p);
+    const float sd = map.signedDistance(pointAlong(start, step, k));
     states[k] = std::isnan(sd) ? 0 : (sd > margin ? 2 : 1);
   }
 }

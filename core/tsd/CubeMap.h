@@ -74,6 +74,16 @@ inline int interiorFace(const Eigen::Vector3f& p) {
 struct CubeMap {
   const CubePlane* planes = nullptr;  // 6 * n * n, face by face, row by row
   int n = 0;                          // pixels along a face edge
+
+  // The signed distance of p (sensor frame) to its pixel's plane, NaN where nothing was
+  // measured; the pixel goes to `pixel` when p projects at all.
+  float signedDistance(const Eigen::Vector3f& p, int* pixel = nullptr) const {
+    const CubeCoord c = cubeCoord(p, n);
+    if (c.face < 0) return std::numeric_limits<float>::quiet_NaN();
+    const int index = pixelIndex(c, n);
+    if (pixel != nullptr) *pixel = index;
+    return planes[index].signedDistance(p);
+  }
 };
 
 // Updates every voxel of the block that projects into a measured pixel and lies at most a

@@ -56,13 +56,9 @@ struct CubeProjector {
   const std::array<std::uint8_t, 3>* rgb;  // per pixel; may be null
 
   bool measure(const Eigen::Vector3f& p_sensor, float* sd, int* pixel) const {
-    const CubeCoord c = cubeCoord(p_sensor, map.n);
-    if (c.face < 0) return false;
-    const int index = pixelIndex(c, map.n);
-    const CubePlane& plane = map.planes[index];
-    if (std::isnan(plane.d)) return false;
-    *sd = plane.signedDistance(p_sensor);
-    *pixel = index;
+    const float d = map.signedDistance(p_sensor, pixel);
+    if (std::isnan(d)) return false;
+    *sd = d;
     return true;
   }
   void classifyRow(const Eigen::Vector3f& first, const Eigen::Vector3f& step, int count,
