@@ -302,11 +302,11 @@ class SlabComparer {
         // Compared only at a wall of either campaign: the tsd in the band is a projective
         // distance, scaled by the angle of view, which differs between campaigns; at a wall
         // the own term is near zero and the difference is the other's distance to it.
-        // A voxel one campaign saw far less often than the other was seen from few directions
-        // only (the fringe of a campaign that stopped early), and its fused distance carries
-        // the bias of those directions: it counts as seen by one campaign only.
-        // Likewise where both saw it far less often than the shaft's walls typically are (the
-        // ends of the shaft, beyond the first and the last frame, seen from one side only).
+        // Where both saw it far less often than the shaft's walls typically are (the ends of
+        // the shaft, beyond the first and the last frame, seen from one side only), its fused
+        // distance carries the bias of those few directions: it counts as seen by one campaign
+        // only. So, if asked for (min_weight_ratio), does a voxel one campaign saw far less
+        // often than the other.
         const bool balanced =
             (ir[col] == 0 || ic[col] == 0 ||
              std::min(ir[col], ic[col]) >= min_weight_ratio_ * std::max(ir[col], ic[col])) &&

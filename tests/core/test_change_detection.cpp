@@ -206,5 +206,32 @@ TEST(ChangeDetection, SparseScansFindABlockWhereTheReferenceSawFreeSpaceFewTimes
   EXPECT_GT(c.mean_displacement_m, 0.1);
 }
 
+// The 8-camera rig of the Tiff3D format, on the demo shaft around its 4 cm bulge below a bunton
+// end at 14.45 m. The two campaigns' rigs are turned against each other, so the counts of
+// sightings differ by region with how the cameras' views fall: at the bulge the reference saw
+// the wall 4 or 5 times, the current 8 to 10. Those are sightings of one wall from frames above
+// and below it, not the one-sided view of a campaign that stopped early, and the bulge is found.
+// (A rule that took a voxel seen 0.6 times as often as in the other campaign as seen by one
+// campaign only, the default until 2026-12-24, made the bulge "not covered".)
+TEST(ChangeDetection, TheTiff3DRigFindsABulgeEachCampaignSawADifferentNumberOfTimes) {
+  sim::SimConfig config = sim::presetConfig("demo", 1);
+  config.preset = "demo-tiff3d-bulge";
+  config.sensor = sim::SensorKind::Tiff3D;
+  config.shaft_length_m = 17;
+  std::erase_if(config.changes, [](const sim::ChangeSpec& c) {
+    return !(c.type == sim::ChangeType::Bulge && std::abs(c.depth_m - 14.45) < 0.1);
+  });
+  ASSERT_EQ(config.changes.size(), 1u);
+  const test::ComparedScene scene =
+      test::simulateAndCompare(config, "demo shaft, Tiff3D rig, the 4 cm bulge");
+  const test::ScoreReport score =
+      test::scoreChanges(scene.changes.changes, scene.truth.changes, test::issueFilter());
+  SCOPED_TRACE(test::describe(score));
+  EXPECT_EQ(score.tp, 1u);
+  EXPECT_EQ(score.fp, 0u);
+  EXPECT_LE(score.median_center_error_m, 0.05);
+  EXPECT_LE(score.median_displacement_error_m, 0.01);
+}
+
 }  // namespace
 }  // namespace sw
