@@ -1814,7 +1814,7 @@ Volume: %5 m³</source>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="463"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="598"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="599"/>
         <source>%1 mm</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1879,217 +1879,217 @@ Volume: %5 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="583"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="584"/>
         <source>automatic</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="584"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="585"/>
         <source>yes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="584"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="585"/>
         <source>no</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="653"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="657"/>
         <source>SHAFT INSPECTION REPORT</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="658"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="662"/>
         <source>Unnamed site</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="661"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="665"/>
         <source>Change detection between two surveys of the shaft wall</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="663"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="667"/>
         <source>Survey of %1 compared with the survey of %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="668"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="672"/>
         <source>Made from an inspection folder, not a project: no decisions are recorded, so every change is pending. This report lists what was detected; it is not a record of an examination and has no sign-off.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="679"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="683"/>
         <source>Mine</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="680"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="684"/>
         <source>Shaft</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="681"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="685"/>
         <source>Compartment</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="682"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="686"/>
         <source>Inspector</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="685"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="689"/>
         <source>Project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="685"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="689"/>
         <source>Inspection folder</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="688"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="692"/>
         <source>Software</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="689"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1192"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="693"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1196"/>
         <source>ShaftWatch %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="694"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1163"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="698"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1167"/>
         <source>Fingerprint</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="698"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="702"/>
         <source>Warning: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="635"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="637"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="639"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="641"/>
         <source>Parameter</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="636"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="638"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="640"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="642"/>
         <source>Value</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="707"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="711"/>
         <source>No alignment record (aligned/alignment.json) was found in the inspection folder.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="729"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="733"/>
         <source>horizontal |Δx, Δy|</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="730"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="734"/>
         <source>vertical Δz</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="732"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="736"/>
         <source>residual RMS</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="743"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="747"/>
         <source>depth below the collar (m)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="753"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="757"/>
         <source>Drift correction along the shaft: translation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="755"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="759"/>
         <source>correction (cm)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="758"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="762"/>
         <source>Drift correction along the shaft: rotation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="760"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="764"/>
         <source>rotation (°)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="765"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="769"/>
         <source>Registration residual</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="765"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="769"/>
         <source>RMS (mm)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="778"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="782"/>
         <source>No decisions recorded: all are pending.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="783"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="787"/>
         <source>By kind</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="784"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="788"/>
         <source>By status</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="785"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="789"/>
         <source>By severity</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="789"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="793"/>
         <source>total</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="816"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="820"/>
         <source>Detection limit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="819"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="823"/>
         <source>changes.json records no detection limit.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="822"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="826"/>
         <source>Threshold used</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="824"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="828"/>
         <source>(given)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="824"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="828"/>
         <source>(computed: LoD95)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="543"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="826"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="544"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="830"/>
         <source>LoD95</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2100,13 +2100,13 @@ Volume: %5 m³</source>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="512"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="712"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="716"/>
         <source>1 frame</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="514"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="713"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="717"/>
         <source>%1 frames</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2121,457 +2121,462 @@ Volume: %5 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="536"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="537"/>
         <source>Voxel size</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="538"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="539"/>
         <source>Truncation distance</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="540"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="541"/>
         <source>Free-space band</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="542"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="543"/>
         <source>Detection threshold</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="544"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="545"/>
         <source>Smallest threshold</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="546"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="547"/>
         <source>Registration error</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="547"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="548"/>
         <source>measured</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="548"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="549"/>
         <source>Smoothing window</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="550"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="551"/>
         <source>Smallest change</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="553"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="554"/>
         <source>False changes allowed per 100 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="555"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="556"/>
         <source>Merge gap</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="557"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="558"/>
         <source>Join gap</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="559"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="560"/>
         <source>Search distance</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="561"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="562"/>
         <source>Opening radius</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="563"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="564"/>
         <source>Closing radius</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="565"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="566"/>
         <source>Fewest observations</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="567"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="568"/>
         <source>Weight ratio</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="569"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="570"/>
         <source>Typical weight</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="571"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="572"/>
         <source>Smallest one-sided area</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="593"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="594"/>
         <source>automatic (%1)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="600"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="601"/>
         <source>%1 m²</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="602"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="603"/>
         <source>1 voxel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="602"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="603"/>
         <source>%1 voxels</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="612"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="605"/>
+        <source>off</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="616"/>
         <source>Detection parameters</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="613"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="617"/>
         <source>As recorded in changes.json; the key of each is in small type.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="673"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="677"/>
         <source>1 change is still pending: the examination is not complete.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="675"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="679"/>
         <source>%1 changes are still pending: the examination is not complete.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="683"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="687"/>
         <source>Reference survey</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="684"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="688"/>
         <source>Current survey</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="691"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="695"/>
         <source>Report made</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="704"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="708"/>
         <source>Registration quality</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="715"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="719"/>
         <source>The navigation of the current survey drifts along the shaft. Before the comparison, each of its %1 was registered to the reference survey and its pose corrected by a rigid transform (T_fix); %2 converged, %3 degenerate (the wall there did not constrain every direction). The correction reaches %4 and %5 at the bottom of the survey, %6 and %7 at most. Median residual RMS of the registration: %8.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="731"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="735"/>
         <source>rotation angle of T_fix</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="734"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="738"/>
         <source>degenerate or not converged</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="771"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="775"/>
         <source>Summary</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="774"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="778"/>
         <source>No change was detected.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="775"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="779"/>
         <source>1 change was detected.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="776"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="780"/>
         <source>%1 changes were detected.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="827"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="831"/>
         <source>%1 = 1.96 × (surface noise + registration)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="829"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="833"/>
         <source>Surface noise</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="830"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="834"/>
         <source>%1 (robust sigma on %2 wall voxels where both surveys agree)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="833"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="837"/>
         <source>Registration</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="834"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="838"/>
         <source>%1 (%2)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="836"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="840"/>
         <source>Systematic offset</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="840"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="844"/>
         <source>False-alarm limit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="841"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="845"/>
         <source>%1 L above the threshold (area × excess displacement), from the tail of %2 clusters; %3 turned away</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="848"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="852"/>
         <source>Wall compared</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="849"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="853"/>
         <source>%1 m²; seen by the reference only %2 m², by the current only %3 m²</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="856"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="860"/>
         <source>Changes smaller than the threshold cannot be told from noise and registration error, and are not reported.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="864"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="868"/>
         <source>Findings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="869"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="873"/>
         <source>Depth below the collar; bearing clockwise from grid north about the shaft axis; size is the box&apos;s length × width on the wall, with the changed area under it; max is the 95th percentile of the wall&apos;s displacement.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="915"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="919"/>
         <source>The wall unrolled: bearing across (north at 0°, east at 90°), depth down, the current survey&apos;s displacement from the reference in colour (red: gain, blue: loss). Every change is outlined with its id, whatever its status.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="922"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="926"/>
         <source>Location of the changes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="942"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="946"/>
         <source>Confirmed changes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1021"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1025"/>
         <source>%1 × %2 m on the wall, area %3 m², volume %4 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1050"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1054"/>
         <source>Cross-section at the change: reference wall black, current wall orange, an enlarged inset on the right</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1057"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1061"/>
         <source>Developed view: the wall around the change unrolled</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1061"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1065"/>
         <source>The same wall in an oblique view, the change&apos;s box outlined</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1068"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1072"/>
         <source>Reference survey: the slice through the change</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1072"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1076"/>
         <source>Current survey (aligned): the same slice</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1083"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1087"/>
         <source>Rejected changes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1136"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1140"/>
         <source>Sign-off</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1165"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1169"/>
         <source>SHA-256 over the campaigns&apos; manifests, changes.json, the parameters and the decisions. Run “shaftwatch report” on the project to check this report: it prints the project&apos;s fingerprint as it is now, and the same fingerprint means that this report matches the project.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="866"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="870"/>
         <source>No change above the detection limit was found.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="876"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1086"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1119"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="880"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1090"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1123"/>
         <source>ID</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="877"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1087"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="881"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1091"/>
         <source>Depth
 (m)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="878"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1088"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="882"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1092"/>
         <source>Bearing
 (°)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="879"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1089"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1121"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="883"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1093"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1125"/>
         <source>Kind</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="880"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="884"/>
         <source>Size (m)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="881"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1090"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="885"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1094"/>
         <source>Max
 (mm)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="882"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1036"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="886"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1040"/>
         <source>Severity</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="883"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1122"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="887"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1126"/>
         <source>Status</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="884"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1037"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="888"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1041"/>
         <source>Action</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="885"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1039"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1123"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="889"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1043"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1127"/>
         <source>Note</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="889"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="893"/>
         <source>%1&#xa0;×&#xa0;%2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="891"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="895"/>
         <source>%1&#xa0;m²</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="903"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="907"/>
         <source>by %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="944"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="948"/>
         <source>No change has been confirmed.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="945"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="949"/>
         <source>No decisions recorded: no change is confirmed.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1012"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1016"/>
         <source>Change %1: %2 at %3 depth, bearing %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1020"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1024"/>
         <source>Size</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1024"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1028"/>
         <source>Displacement</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1025"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1029"/>
         <source>max %1, mean %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1028"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1032"/>
         <source>Score</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1029"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1033"/>
         <source>Box centre</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1030"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1034"/>
         <source>x %1, y %2, z %3 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1038"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1042"/>
         <source>Deadline</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1040"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1044"/>
         <source>Decided</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2581,72 +2586,72 @@ Volume: %5 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1076"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1080"/>
         <source>The volumes were not available: no developed view or oblique view of the wall around this change.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1091"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1095"/>
         <source>Reason</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1092"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1096"/>
         <source>Decided by</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1101"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1105"/>
         <source>(no reason given)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1107"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1111"/>
         <source>No change was rejected.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1112"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1116"/>
         <source>Decisions without a change</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1113"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1117"/>
         <source>These decisions of the project match no change of the inspection (the detection was re-run or its parameters changed). They are not counted above.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1120"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1124"/>
         <source>Depth (m)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1139"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1143"/>
         <source>No decisions are recorded in an inspection folder: open it as a project, decide on every change, and make the report from the project to sign it.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1142"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1146"/>
         <source>I have examined the changes listed in this report. The decisions, actions and deadlines above are mine.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1159"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1163"/>
         <source>Inspector (name)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1160"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1164"/>
         <source>Date</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1161"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1165"/>
         <source>Signature</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1191"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1195"/>
         <source>Shaft inspection report: %1</source>
         <translation type="unfinished"></translation>
     </message>

@@ -244,6 +244,9 @@ class TestReport : public QObject {
     QVERIFY(!text.contains(QStringLiteral("Change %1: loss").arg(changeOf(ChangeKind::Loss).id)));
     QVERIFY(text.contains(QStringLiteral("Registration quality")));
     QVERIFY(text.contains(QStringLiteral("8.0 mm")) || text.contains(QStringLiteral("LoD95")));
+    // A rule that is off by default says so, not "0".
+    QVERIFY2(text.contains(QRegularExpression(QStringLiteral("Weight ratio\\s+off"))),
+             qPrintable(text));
 
     // Words as they are spelt: no ligature glyphs (U+FB00 .. U+FB06, "ﬁ" for "fi") that a search
     // for "confirmed" would miss.

@@ -528,7 +528,8 @@ class Writer {
   struct ParameterLabel {
     const char* key;
     const char* label;
-    enum Unit { Millimetres, SquareMetres, Voxels, Plain } unit;
+    // PlainOrOff: a plain number that turns a rule off at 0, shown as "off" there.
+    enum Unit { Millimetres, SquareMetres, Voxels, Plain, PlainOrOff } unit;
     const char* when_null;  // shown for null
   };
   static const std::vector<ParameterLabel>& parameterLabels() {
@@ -565,7 +566,7 @@ class Writer {
         {"min_weight", QT_TRANSLATE_NOOP("sw::ui::ReportPdf", "Fewest observations"),
          ParameterLabel::Plain, nullptr},
         {"min_weight_ratio", QT_TRANSLATE_NOOP("sw::ui::ReportPdf", "Weight ratio"),
-         ParameterLabel::Plain, nullptr},
+         ParameterLabel::PlainOrOff, nullptr},
         {"min_typical_weight", QT_TRANSLATE_NOOP("sw::ui::ReportPdf", "Typical weight"),
          ParameterLabel::Plain, nullptr},
         {"min_uncovered_area_m2", QT_TRANSLATE_NOOP("sw::ui::ReportPdf", "Smallest one-sided area"),
@@ -600,6 +601,9 @@ class Writer {
         return ReportPdf::tr("%1 m²").arg(shortest(x));
       case ParameterLabel::Voxels:
         return x == 1 ? ReportPdf::tr("1 voxel") : ReportPdf::tr("%1 voxels").arg(shortest(x));
+      case ParameterLabel::PlainOrOff:
+        if (x == 0) return ReportPdf::tr("off");
+        break;
       case ParameterLabel::Plain:
         break;
     }
