@@ -304,8 +304,8 @@ class SlabComparer {
         // the own term is near zero and the difference is the other's distance to it.
         // Where both saw it far less often than the shaft's walls typically are (the ends of
         // the shaft, beyond the first and the last frame, seen from one side only), its fused
-        // distance carries the bias of those few directions: it counts as seen by one campaign
-        // only. So, if asked for (min_weight_ratio), does a voxel one campaign saw far less
+        // distance carries the bias of those few directions, and it is left out of the
+        // comparison. So, if asked for (min_weight_ratio), is a voxel one campaign saw far less
         // often than the other.
         const bool balanced =
             (ir[col] == 0 || ic[col] == 0 ||

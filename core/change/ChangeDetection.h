@@ -49,7 +49,7 @@ struct ChangeConfig {
   int closing_px = 1;               // radius of the closing after it (0: none)
   double max_displacement_m = 0.5;  // how far the other campaign's wall is searched for
   // A voxel is compared only where the campaign that saw it less often saw it at least this
-  // fraction as often as the other (else it counts as seen by one campaign only). 0: off, the
+  // fraction as often as the other (else it is left out of the comparison). 0: off, the
   // default. Counts of sightings differ between campaigns with how a rig's views fall, not only
   // at the one-sided fringe this rule was for (docs/change-detection.md, "Balanced observation").
   double min_weight_ratio = 0;

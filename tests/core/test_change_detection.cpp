@@ -211,8 +211,8 @@ TEST(ChangeDetection, SparseScansFindABlockWhereTheReferenceSawFreeSpaceFewTimes
 // sightings differ by region with how the cameras' views fall: at the bulge the reference saw
 // the wall 4 or 5 times, the current 8 to 10. Those are sightings of one wall from frames above
 // and below it, not the one-sided view of a campaign that stopped early, and the bulge is found.
-// (The rule that counted a voxel seen less than 0.6 times as often as in the other campaign as
-// seen by one campaign only, on by default until 2026-12-24, made the bulge "not covered".)
+// (The rule that left a voxel seen less than 0.6 times as often as in the other campaign out of
+// the comparison, on by default until 2026-12-24, left the bulge out.)
 TEST(ChangeDetection, TheTiff3DRigFindsABulgeEachCampaignSawADifferentNumberOfTimes) {
   sim::SimConfig config = sim::presetConfig("demo", 1);
   config.preset = "demo-tiff3d-bulge";
