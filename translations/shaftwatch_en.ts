@@ -2361,11 +2361,6 @@ Volume: %5 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="853"/>
-        <source>%1 m²; seen by the reference only %2 m², by the current only %3 m²</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <location filename="../ui/report/ReportPdf.cpp" line="860"/>
         <source>Changes smaller than the threshold cannot be told from noise and registration error, and are not reported.</source>
         <translation type="unfinished"></translation>
@@ -2443,6 +2438,11 @@ Volume: %5 m³</source>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="870"/>
         <source>No change above the detection limit was found.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="853"/>
+        <source>%1 m²; seen by the reference only %2 m², by the current only %3 m², by both too few times to compare %4 m²</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

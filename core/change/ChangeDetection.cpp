@@ -205,7 +205,9 @@ double systematicMisfit(std::vector<float>& d, double* noise, double* bias) {
 struct SlabOutput {
   std::vector<ChangedVoxel> changed;
   std::vector<ChangedVoxel> uncovered;  // kind: Gain = seen by the current only
-  double compared_surface = 0, reference_only_surface = 0, current_only_surface = 0;  // voxels
+  // Voxels of reference wall.
+  double compared_surface = 0, reference_only_surface = 0, current_only_surface = 0,
+         sparse_surface = 0;
 };
 
 cv::Mat structuringElement(int radius) {
@@ -230,6 +232,7 @@ struct LayerImages {
   cv::Mat inv_r, inv_c;  // 1 / weight of the fused voxels, 0 elsewhere (free-space cells are sure)
   cv::Mat inv_n;         // mean over the window of 1/n_ref + 1/n_cur at the wall pixels
   cv::Mat nx, ny;        // the wall's horizontal normal at compared pixels (towards free space)
+  cv::Mat sparse;        // 1 where the balance rules leave a voxel out (CV_8U)
 };
 
 // A lateral shift between the two volumes over a stretch of the shaft (metres, world x and y):
@@ -257,6 +260,7 @@ class SlabComparer {
     for (cv::Mat* m : {&img_.r, &img_.c, &img_.wall, &img_.d, &img_.d_smooth, &img_.d_sigma,
                        &img_.inv_r, &img_.inv_c, &img_.inv_n, &img_.nx, &img_.ny})
       m->create(h_, w_, CV_32F);
+    img_.sparse.create(h_, w_, CV_8U);
   }
 
   // Builds the images of layer `layer` (0 .. kBlockSide-1) of the slab.
@@ -297,6 +301,7 @@ class SlabComparer {
       float* inv_n = img_.inv_n.ptr<float>(row);
       const float* ir = img_.inv_r.ptr<float>(row);
       const float* ic = img_.inv_c.ptr<float>(row);
+      std::uint8_t* sparse = img_.sparse.ptr<std::uint8_t>(row);
       for (int col = 0; col < w_; ++col) {
         const float a = rr[col], b = cr[col];
         // Compared only at a wall of either campaign: the tsd in the band is a projective
@@ -311,6 +316,7 @@ class SlabComparer {
             (ir[col] == 0 || ic[col] == 0 ||
              std::min(ir[col], ic[col]) >= min_weight_ratio_ * std::max(ir[col], ic[col])) &&
             (max_inv_n_ == 0 || ir[col] + ic[col] <= max_inv_n_);
+        sparse[col] = balanced ? 0 : 1;
         const bool compared = balanced && !std::isnan(a) && !std::isnan(b) &&
                               ((std::abs(a) < kWallTsd && crossesSlice(img_.r, row, col)) ||
                                (std::abs(b) < kWallTsd && crossesSlice(img_.c, row, col)));
@@ -592,6 +598,7 @@ SlabOutput compareSlab(const Slab& slab, const TsdVolume& reference, const TsdVo
       const float* ds = img.d_smooth.ptr<float>(row);
       const float* sg = img.d_sigma.ptr<float>(row);
       const float* inv = img.inv_n.ptr<float>(row);
+      const std::uint8_t* sp = img.sparse.ptr<std::uint8_t>(row);
       std::uint8_t* g = gain.ptr<std::uint8_t>(row);
       std::uint8_t* l = loss.ptr<std::uint8_t>(row);
       std::uint8_t* ro = ref_only.ptr<std::uint8_t>(row);
@@ -604,7 +611,7 @@ SlabOutput compareSlab(const Slab& slab, const TsdVolume& reference, const TsdVo
           if (b_wall && std::isnan(a)) co[col] = 255;
           continue;
         }
-        if (a_wall) out.compared_surface += 1;
+        if (a_wall) (sp[col] != 0 ? out.sparse_surface : out.compared_surface) += 1;
         // Significant twice over: above the detection limit of the shaft, and above the local
         // limit of this window (1.96 standard errors of its own spread plus the registration
         // error), which rises where a wall is seen badly (grazing faces of buntons).
@@ -755,7 +762,7 @@ ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current, co
       compared_bz1 = std::numeric_limits<int>::min();
   for (std::size_t i = 0; i < slabs.size(); ++i) {
     SlabOutput& o = outputs[i];
-    if (o.compared_surface > 0) {
+    if (o.compared_surface + o.sparse_surface > 0) {
       compared_bz0 = std::min(compared_bz0, slabs[i].bz);
       compared_bz1 = std::max(compared_bz1, slabs[i].bz);
     }
@@ -765,6 +772,7 @@ ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current, co
     set.coverage.compared_m2 += o.compared_surface * voxel_area;
     set.coverage.reference_only_m2 += o.reference_only_surface * voxel_area;
     set.coverage.current_only_m2 += o.current_only_surface * voxel_area;
+    set.coverage.sparse_m2 += o.sparse_surface * voxel_area;
     o = SlabOutput{};
   }
   if (!slabs.empty()) {

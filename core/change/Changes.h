@@ -92,6 +92,9 @@ struct CoverageSummary {
   double compared_m2 = 0;        // reference wall compared with the current
   double reference_only_m2 = 0;  // reference wall the current did not see
   double current_only_m2 = 0;    // current wall the reference did not see
+  // Reference wall both saw, but too few times to compare (min_typical_weight, min_weight_ratio):
+  // not in compared_m2. Optional in changes.json ("sparse_m2"), 0 when absent.
+  double sparse_m2 = 0;
 };
 
 struct ChangeSet {

@@ -96,6 +96,8 @@ class ChangesReader {
       set.coverage.compared_m2 = nonNegative(*cov, "compared_m2", "coverage.");
       set.coverage.reference_only_m2 = nonNegative(*cov, "reference_only_m2", "coverage.");
       set.coverage.current_only_m2 = nonNegative(*cov, "current_only_m2", "coverage.");
+      if (cov->contains("sparse_m2"))
+        set.coverage.sparse_m2 = nonNegative(*cov, "sparse_m2", "coverage.");
       out.has_coverage = true;
     }
     if (const auto it = doc.find("z_range"); it != doc.end() && !it->is_null()) {
@@ -339,7 +341,8 @@ json changesToJson(const ChangeSet& set, const ChangeConfig& config,
               {"coverage",
                {{"compared_m2", cov.compared_m2},
                 {"reference_only_m2", cov.reference_only_m2},
-                {"current_only_m2", cov.current_only_m2}}},
+                {"current_only_m2", cov.current_only_m2},
+                {"sparse_m2", cov.sparse_m2}}},
               {"z_range", {set.z_min, set.z_max}},
               {"changes", std::move(changes)},
               {"not_covered", std::move(uncovered)}};

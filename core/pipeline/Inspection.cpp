@@ -191,10 +191,11 @@ std::string summaryText(const ChangeSet& set, const AlignmentSummary* alignment,
   std::snprintf(line, sizeof line,
                 "detection limit: %.1f mm (%s; surface noise %.1f mm, registration %.1f mm %s)\n"
                 "wall compared: %.0f m2; seen by the reference only: %.0f m2, by the current "
-                "only: %.0f m2\n",
+                "only: %.0f m2; by both too few times to compare: %.0f m2\n",
                 l.threshold_m * 1e3, l.fixed ? "fixed threshold" : "LoD95", l.surface_noise_m * 1e3,
                 l.registration_m * 1e3, l.registration_source.c_str(), set.coverage.compared_m2,
-                set.coverage.reference_only_m2, set.coverage.current_only_m2);
+                set.coverage.reference_only_m2, set.coverage.current_only_m2,
+                set.coverage.sparse_m2);
   out += line;
   out += describeExcessLimit(l) + "\n\n";
   std::snprintf(line, sizeof line, "%zu change%s found\n", set.changes.size(),

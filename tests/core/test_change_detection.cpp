@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 
 #include "core/sim/Presets.h"
@@ -61,6 +62,11 @@ TEST(ChangeDetection, AChangeOnlyOneCampaignSawIsNotCoveredRatherThanAChange) {
     if (u.seen_by == "reference" && u.z_min < -16 && u.z_max > -14) reference_only_below = true;
   EXPECT_TRUE(reference_only_below);
   EXPECT_GT(scene.changes.coverage.reference_only_m2, 100.0);
+  // At the fringe both saw the wall, but too few times to compare: reported as such.
+  std::printf("  coverage: compared %.1f m2, reference only %.1f, current only %.1f, sparse %.1f\n",
+              scene.changes.coverage.compared_m2, scene.changes.coverage.reference_only_m2,
+              scene.changes.coverage.current_only_m2, scene.changes.coverage.sparse_m2);
+  EXPECT_GT(scene.changes.coverage.sparse_m2, 0.5);
   // The changes the current did see are still found: the fallen block at 5.8 m and the bulge
   // at 8 m. (Near the end of its coverage, seen from one side only, the current wall still
   // shows a few false changes of 1.5 to 2 cm: docs/change-detection.md, "Known limits".)

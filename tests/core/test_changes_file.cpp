@@ -34,7 +34,7 @@ ChangeSet sampleSet() {
   s.limit.excess_scale_m3 = 4.7e-5 / 3;
   s.limit.min_excess_volume_m3 = 5.0e-4 / 7;
   s.limit.below_excess = 348;
-  s.coverage = {412.25 / 3, 1e-17, 2.0 / 3};
+  s.coverage = {412.25 / 3, 1e-17, 2.0 / 3, 0.125};
   s.z_min = -121.87654321;
   s.z_max = -0.1 - 0.2;
   DetectedChange a;
@@ -138,6 +138,7 @@ TEST(ChangesFile, RoundTripKeepsEveryFieldExactly) {
   EXPECT_EQ(out.set.coverage.compared_m2, in.coverage.compared_m2);
   EXPECT_EQ(out.set.coverage.reference_only_m2, 1e-17);
   EXPECT_EQ(out.set.coverage.current_only_m2, in.coverage.current_only_m2);
+  EXPECT_EQ(out.set.coverage.sparse_m2, 0.125);
   EXPECT_EQ(out.set.z_min, in.z_min);
   EXPECT_EQ(out.set.z_max, in.z_max);
   EXPECT_EQ(out.set.seconds, 0);  // not written
@@ -231,6 +232,16 @@ TEST(ChangesFile, WritesTheKeysDesignMdFixes) {
     EXPECT_TRUE(doc.at("detection_limit").contains(key)) << key;
   EXPECT_TRUE(c.contains("excess_volume_m3"));
   EXPECT_EQ(doc.at("not_covered").at(0).at("seen_by"), "current");
+}
+
+// Files written before sparse_m2 existed read as 0 there.
+TEST(ChangesFile, CoverageWithoutSparseAreaReadsAsZero) {
+  json doc = sampleDoc();
+  doc["coverage"].erase("sparse_m2");
+  const LoadedChanges c = parseChanges(doc.dump(), "changes.json");
+  EXPECT_TRUE(c.has_coverage);
+  EXPECT_EQ(c.set.coverage.sparse_m2, 0);
+  EXPECT_EQ(c.set.coverage.current_only_m2, 2.0 / 3);
 }
 
 TEST(ChangesFile, ReadsTheDesignExampleWithoutOptionalKeys) {
@@ -377,6 +388,8 @@ TEST(ChangesFile, RefusesEveryBreakOfTheContractNamingTheKey) {
        "detection_limit.samples: must be an integer"},
       {"coverage negative", [](json& d) { d["coverage"]["compared_m2"] = -3; },
        "coverage.compared_m2: must not be negative"},
+      {"coverage sparse negative", [](json& d) { d["coverage"]["sparse_m2"] = -0.5; },
+       "coverage.sparse_m2: must not be negative"},
       {"z_range short", [](json& d) { d["z_range"] = {1}; },
        "z_range: must be an array of 2 numbers [z_min, z_max]"},
       {"z_range reversed",

@@ -851,9 +851,9 @@ class Writer {
         const CoverageSummary& cov = m_d.changes.set.coverage;
         rows.push_back({ReportPdf::tr("Wall compared"),
                         ReportPdf::tr("%1 m²; seen by the reference only %2 m², by the current "
-                                      "only %3 m²")
+                                      "only %3 m², by both too few times to compare %4 m²")
                             .arg(num(cov.compared_m2, 0), num(cov.reference_only_m2, 1),
-                                 num(cov.current_only_m2, 1)),
+                                 num(cov.current_only_m2, 1), num(cov.sparse_m2, 1)),
                         {}});
       }
       c.keyValues(rows, 40);
