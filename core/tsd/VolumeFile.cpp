@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -382,7 +383,25 @@ void readFreeBrick(std::span<const std::byte> bytes, std::size_t at, FreeSpaceMa
   }
 }
 
-LoadedVolume parse(std::span<const std::byte> bytes, const std::string& name, Progress& progress) {
+// What parse has finished reading, [begin, end) in bytes, for the caller to give back (a mapped
+// file's pages, MappedFile::release). Called behind the reading every kReleaseBytes or so.
+using ReleaseBytes = std::function<void(std::size_t begin, std::size_t end)>;
+constexpr std::size_t kReleaseBytes = std::size_t{64} << 20;
+
+// The CRC-32C of `bytes`, releasing them chunk by chunk.
+std::uint32_t checksumReleasing(std::span<const std::byte> bytes, std::size_t base,
+                                const ReleaseBytes& release) {
+  std::uint32_t crc = 0;
+  for (std::size_t at = 0; at < bytes.size(); at += kReleaseBytes) {
+    const std::size_t n = std::min(kReleaseBytes, bytes.size() - at);
+    crc = crc32c(bytes.subspan(at, n), crc);
+    release(base + at, base + at + n);
+  }
+  return crc;
+}
+
+LoadedVolume parse(std::span<const std::byte> bytes, const std::string& name, Progress& progress,
+                   const ReleaseBytes& release) {
   const std::uint64_t size = bytes.size();
   auto fail = [&](std::uint64_t at, const std::string& problem) {
     throw InputError(name, InputLocation::atByte(at), problem);
@@ -440,23 +459,31 @@ LoadedVolume parse(std::span<const std::byte> bytes, const std::string& name, Pr
   // bytes look like, and nothing is allocated for a damaged file. (Hardware CRC-32C runs at
   // several GB/s: a second pass over the mapped file costs little beside the copy.)
   const auto stored_crc = cur.read<std::uint32_t>("checksum");
-  if (crc32c(bytes.first(size - 4)) != stored_crc)
+  if (checksumReleasing(bytes.first(size - 4), 0, release) != stored_crc)
     fail(size - 4, "checksum mismatch: the file is damaged");
 
   LoadedVolume out{TsdVolume(header.config, header.origin), std::move(header.info)};
   const std::size_t blocks_at = kPreambleBytes + header_bytes;
   ProgressCounter counter(progress, "reading volume", n);
+  std::size_t released = 0;  // bytes before it are given back
+  auto releaseUpTo = [&](std::size_t at) {
+    if (at - released < kReleaseBytes) return;
+    release(released, at);
+    released = at;
+  };
   for (std::uint64_t i = 0; i < n; ++i) {
     readBlock(bytes, blocks_at + i * record, header.config.max_weight, out.volume, name);
     if ((i + 1) % kProgressBlocks == 0) {
       progress.checkCancel();
       counter.add(kProgressBlocks);
+      releaseUpTo(blocks_at + (i + 1) * record);
     }
   }
   counter.add(n % kProgressBlocks);
   const std::size_t bricks_at = blocks_at + n * record;
   for (std::uint64_t i = 0; i < m; ++i)
     readFreeBrick(bytes, bricks_at + i * kFreeBrickBytes, out.volume.freeSpace(), name);
+  release(released, size);
   return out;
 }
 
@@ -522,11 +549,14 @@ void saveVolume(const std::filesystem::path& path, const TsdVolume& volume, cons
 
 LoadedVolume loadVolume(const std::filesystem::path& path, Progress& progress) {
   const MappedFile file(path);
-  return parse(file.bytes(), displayName(path), progress);
+  // The blocks are copied out of the file: its pages are given back as the reading passes them,
+  // so that loading holds the volume and a few tens of megabytes of the file, not both whole.
+  return parse(file.bytes(), displayName(path), progress,
+               [&](std::size_t begin, std::size_t end) { file.release(begin, end); });
 }
 
 LoadedVolume parseVolume(std::span<const std::byte> bytes, const std::string& name) {
-  return parse(bytes, name, NullProgress::instance());
+  return parse(bytes, name, NullProgress::instance(), [](std::size_t, std::size_t) {});
 }
 
 bool looksLikeVolumeFile(const std::filesystem::path& path) {

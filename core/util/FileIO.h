@@ -29,6 +29,12 @@ class MappedFile {
   std::string_view text() const { return {reinterpret_cast<const char*>(data_), size_}; }
   const std::filesystem::path& path() const { return path_; }
 
+  // Gives back the memory of the bytes [begin, end) that were read (whole pages inside the
+  // range only): they leave the process's resident set, and a later read fetches them from the
+  // file again. A reader of a large file calls it behind itself, so that the file's pages do not
+  // add up to the file's size on top of what it builds from them.
+  void release(std::size_t begin, std::size_t end) const;
+
  private:
   std::filesystem::path path_;
   const std::byte* data_ = nullptr;

@@ -2,9 +2,11 @@
 // kind of damage refused with a message naming the file and the place.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <functional>
 #include <random>
 #include <sstream>
@@ -12,6 +14,7 @@
 #include "core/tsd/VolumeFile.h"
 #include "core/util/Checksum.h"
 #include "core/util/Error.h"
+#include "core/util/FileIO.h"
 #include "support/TestSupport.h"
 
 namespace sw {
@@ -650,6 +653,59 @@ TEST(VolumeFileOnDisk, FailedSaveKeepsThePreviousFile) {
     names.push_back(e.path().filename());
   std::sort(names.begin(), names.end());
   EXPECT_EQ(names, (std::vector<std::string>{"plain-file", "v.swvol"}));  // no temporaries left
+}
+
+// The process's resident memory that maps files (RssFile, /proc/self/status), in bytes.
+std::size_t residentFileBytes() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind("RssFile:", 0) == 0) return std::stoull(line.substr(8)) * 1024;
+  return 0;
+}
+
+// Records the largest RssFile seen at the reader's progress reports.
+class ResidentFilePeak : public Progress {
+ public:
+  void update(std::string_view, double) override { peak = std::max(peak, residentFileBytes()); }
+  std::size_t peak = 0;
+};
+
+TEST(VolumeFileOnDisk, LoadingGivesTheFilesPagesBackAsItReads) {
+  // 100k blocks of 2060 bytes: a 206 MB file, three times the 64 MB the reader keeps at most.
+  test::TempDir tmp;
+  TsdVolume v(plain());
+  for (int i = 0; i < 100000; ++i) {
+    VoxelBlock& block = v.block(v.allocate({i % 50, (i / 50) % 40, i / 2000}));
+    for (std::size_t k = 0; k < block.size(); ++k)
+      block[k] = Voxel{static_cast<std::int16_t>(static_cast<int>(k) - i % 300), 3};
+  }
+  saveVolume(tmp / "big.swvol", v);
+  const std::size_t file_bytes = fs::file_size(tmp / "big.swvol");
+  ASSERT_GT(file_bytes, 190u << 20);
+  const std::size_t before = residentFileBytes();
+  ResidentFilePeak progress;
+  const LoadedVolume loaded = loadVolume(tmp / "big.swvol", progress);
+  EXPECT_TRUE(loaded.volume.identical(v));
+  ASSERT_GT(progress.peak, 0u) << "no RssFile in /proc/self/status";
+  // Before, the whole file stayed mapped in: the peak grew by the file's 206 MB.
+  EXPECT_LT(progress.peak, before + (100u << 20)) << "file " << file_bytes << " bytes";
+}
+
+TEST(MappedFile, ReleasedBytesReadTheSameAgain) {
+  test::TempDir tmp;
+  std::string bytes(3 * 4096 + 100, '\0');
+  for (std::size_t i = 0; i < bytes.size(); ++i)
+    bytes[i] = static_cast<char>(i * 7 + i / 4096);
+  test::writeFile(tmp / "f.bin", bytes);
+  const MappedFile file(tmp / "f.bin");
+  ASSERT_EQ(file.text(), bytes);
+  file.release(0, bytes.size());
+  EXPECT_EQ(file.text(), bytes);
+  file.release(5, 4096 + 7);  // no whole page inside: nothing to give back
+  file.release(bytes.size(), 0);
+  file.release(0, bytes.size() * 2);
+  EXPECT_EQ(file.text(), bytes);
 }
 
 TEST(VolumeFileOnDisk, FailingStreamThrows) {
