@@ -24,6 +24,7 @@
 #include "core/util/Error.h"
 #include "core/util/FileIO.h"
 #include "core/util/Log.h"
+#include "core/util/Memory.h"
 
 namespace sw {
 namespace {
@@ -324,6 +325,9 @@ InspectionResult runInspection(const InspectionConfig& config, Progress& progres
     const TsdVolume aligned = loadVolume(current_volume, progress).volume;
     const ShaftAxis axis = estimateShaftAxis(*model, {}, progress);
     const ChangeSet set = detectChanges(*model, aligned, &axis, change, progress);
+    // The comparison's scratch (gigabytes on a long shaft) is freed by now, but would stay
+    // resident beside the developed view's.
+    returnFreedMemory();
 
     // Images first, then changes.json and the summary: the files a reader looks for last.
     const fs::path& images = paths.images;

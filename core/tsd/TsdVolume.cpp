@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <new>
@@ -44,19 +45,32 @@ TsdVolume::TsdVolume(const VolumeConfig& config, const Eigen::Vector3d& origin_h
   table_shift_ = 64 - 6;
 }
 
+namespace {
+constexpr std::size_t kHugePage = std::size_t{1} << 21;
+}  // namespace
+
 void TsdVolume::HugeFree::operator()(void* p) const {
-  std::free(p);
+  if (p != nullptr) ::munmap(p, kHugePage);
 }
 
+// A mapping of its own for every chunk rather than the heap's aligned_alloc: the heap would cut
+// each 2 MB-aligned chunk out of a larger piece and later serve other allocations from the
+// pieces around it, which then grow the resident set by gigabytes on a long shaft. A fresh
+// mapping is already zero (all voxels unobserved: tsd 0, weight 0) and is given back whole.
 template <class T>
 TsdVolume::HugePtr<T> TsdVolume::allocateZeroed() {
-  static_assert(std::is_trivially_copyable_v<T>);
-  constexpr std::size_t kHuge = std::size_t{1} << 21;
-  const std::size_t bytes = (sizeof(T) + kHuge - 1) / kHuge * kHuge;
-  void* p = std::aligned_alloc(kHuge, bytes);
-  if (p == nullptr) throw std::bad_alloc();
-  madvise(p, bytes, MADV_HUGEPAGE);  // a hint; without huge pages this is plain memory
-  std::memset(p, 0, sizeof(T));      // all voxels unobserved (tsd 0, weight 0)
+  static_assert(std::is_trivially_copyable_v<T> && sizeof(T) <= kHugePage);
+  // Twice the size, then the ends trimmed off so that what is kept starts on a 2 MB boundary.
+  void* raw =
+      ::mmap(nullptr, 2 * kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (raw == MAP_FAILED) throw std::bad_alloc();
+  const auto at = reinterpret_cast<std::uintptr_t>(raw);
+  const std::uintptr_t aligned = (at + kHugePage - 1) & ~(kHugePage - 1);
+  if (aligned > at) ::munmap(raw, aligned - at);
+  if (const std::uintptr_t end = at + 2 * kHugePage; end > aligned + kHugePage)
+    ::munmap(reinterpret_cast<void*>(aligned + kHugePage), end - aligned - kHugePage);
+  void* p = reinterpret_cast<void*>(aligned);
+  ::madvise(p, kHugePage, MADV_HUGEPAGE);  // a hint; without huge pages this is plain memory
   return HugePtr<T>(static_cast<T*>(p));
 }
 

@@ -176,9 +176,10 @@ class TsdVolume {
   float truncation_ = 0;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero();
   std::vector<BlockIndex> keys_;
-  // Chunks are 2 MB of voxels, allocated 2 MB-aligned and offered to the kernel as huge pages:
-  // zeroing a fresh chunk then costs one page fault instead of 512, which dominated loading a
-  // volume file on this machine (0.75 s of 1 s for 92k blocks).
+  // Chunks are 2 MB of voxels, each a 2 MB-aligned mapping of its own offered to the kernel as
+  // huge pages: zeroing a fresh chunk then costs one page fault instead of 512, which dominated
+  // loading a volume file on this machine (0.75 s of 1 s for 92k blocks), and the heap never
+  // fills the gaps that aligning a chunk inside it leaves (TsdVolume.cpp).
   struct HugeFree {
     void operator()(void* p) const;
   };
