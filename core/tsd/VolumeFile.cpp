@@ -383,25 +383,29 @@ void readFreeBrick(std::span<const std::byte> bytes, std::size_t at, FreeSpaceMa
   }
 }
 
-// What parse has finished reading, [begin, end) in bytes, for the caller to give back (a mapped
-// file's pages, MappedFile::release). Called behind the reading every kReleaseBytes or so.
-using ReleaseBytes = std::function<void(std::size_t begin, std::size_t end)>;
-constexpr std::size_t kReleaseBytes = std::size_t{64} << 20;
+// How parse walks a large input, in windows of kWindowBytes: `ahead` is told of a window before
+// it is read, `behind` when the reading is past it (MappedFile::prefetch and release, so that a
+// mapped file neither faults page by page nor stays resident whole). Both may do nothing.
+struct ReadWindows {
+  std::function<void(std::size_t begin, std::size_t end)> ahead, behind;
+};
+constexpr std::size_t kWindowBytes = std::size_t{64} << 20;
 
-// The CRC-32C of `bytes`, releasing them chunk by chunk.
-std::uint32_t checksumReleasing(std::span<const std::byte> bytes, std::size_t base,
-                                const ReleaseBytes& release) {
+// The CRC-32C of `bytes` (which start at byte `base` of the input), window by window.
+std::uint32_t windowedChecksum(std::span<const std::byte> bytes, std::size_t base,
+                               const ReadWindows& windows) {
   std::uint32_t crc = 0;
-  for (std::size_t at = 0; at < bytes.size(); at += kReleaseBytes) {
-    const std::size_t n = std::min(kReleaseBytes, bytes.size() - at);
+  for (std::size_t at = 0; at < bytes.size(); at += kWindowBytes) {
+    const std::size_t n = std::min(kWindowBytes, bytes.size() - at);
+    windows.ahead(base + at, base + at + n);
     crc = crc32c(bytes.subspan(at, n), crc);
-    release(base + at, base + at + n);
+    windows.behind(base + at, base + at + n);
   }
   return crc;
 }
 
 LoadedVolume parse(std::span<const std::byte> bytes, const std::string& name, Progress& progress,
-                   const ReleaseBytes& release) {
+                   const ReadWindows& windows) {
   const std::uint64_t size = bytes.size();
   auto fail = [&](std::uint64_t at, const std::string& problem) {
     throw InputError(name, InputLocation::atByte(at), problem);
@@ -459,16 +463,18 @@ LoadedVolume parse(std::span<const std::byte> bytes, const std::string& name, Pr
   // bytes look like, and nothing is allocated for a damaged file. (Hardware CRC-32C runs at
   // several GB/s: a second pass over the mapped file costs little beside the copy.)
   const auto stored_crc = cur.read<std::uint32_t>("checksum");
-  if (checksumReleasing(bytes.first(size - 4), 0, release) != stored_crc)
+  if (windowedChecksum(bytes.first(size - 4), 0, windows) != stored_crc)
     fail(size - 4, "checksum mismatch: the file is damaged");
 
   LoadedVolume out{TsdVolume(header.config, header.origin), std::move(header.info)};
   const std::size_t blocks_at = kPreambleBytes + header_bytes;
   ProgressCounter counter(progress, "reading volume", n);
-  std::size_t released = 0;  // bytes before it are given back
-  auto releaseUpTo = [&](std::size_t at) {
-    if (at - released < kReleaseBytes) return;
-    release(released, at);
+  std::size_t released = blocks_at;  // the bytes from here on have not been handed back
+  windows.ahead(blocks_at, std::min<std::size_t>(size, blocks_at + kWindowBytes));
+  auto passed = [&](std::size_t at) {
+    if (at - released < kWindowBytes) return;
+    windows.behind(released, at);
+    windows.ahead(at, std::min<std::size_t>(size, at + kWindowBytes));
     released = at;
   };
   for (std::uint64_t i = 0; i < n; ++i) {
@@ -476,14 +482,14 @@ LoadedVolume parse(std::span<const std::byte> bytes, const std::string& name, Pr
     if ((i + 1) % kProgressBlocks == 0) {
       progress.checkCancel();
       counter.add(kProgressBlocks);
-      releaseUpTo(blocks_at + (i + 1) * record);
+      passed(blocks_at + (i + 1) * record);
     }
   }
   counter.add(n % kProgressBlocks);
   const std::size_t bricks_at = blocks_at + n * record;
   for (std::uint64_t i = 0; i < m; ++i)
     readFreeBrick(bytes, bricks_at + i * kFreeBrickBytes, out.volume.freeSpace(), name);
-  release(released, size);
+  windows.behind(released, size);
   return out;
 }
 
@@ -551,12 +557,14 @@ LoadedVolume loadVolume(const std::filesystem::path& path, Progress& progress) {
   const MappedFile file(path);
   // The blocks are copied out of the file: its pages are given back as the reading passes them,
   // so that loading holds the volume and a few tens of megabytes of the file, not both whole.
-  return parse(file.bytes(), displayName(path), progress,
-               [&](std::size_t begin, std::size_t end) { file.release(begin, end); });
+  const ReadWindows windows{[&](std::size_t begin, std::size_t end) { file.prefetch(begin, end); },
+                            [&](std::size_t begin, std::size_t end) { file.release(begin, end); }};
+  return parse(file.bytes(), displayName(path), progress, windows);
 }
 
 LoadedVolume parseVolume(std::span<const std::byte> bytes, const std::string& name) {
-  return parse(bytes, name, NullProgress::instance(), [](std::size_t, std::size_t) {});
+  const auto nothing = [](std::size_t, std::size_t) {};
+  return parse(bytes, name, NullProgress::instance(), ReadWindows{nothing, nothing});
 }
 
 bool looksLikeVolumeFile(const std::filesystem::path& path) {

@@ -47,6 +47,18 @@ void MappedFile::release(std::size_t begin, std::size_t end) const {
   (void)::madvise(const_cast<std::byte*>(data_) + first, last - first, MADV_DONTNEED);
 }
 
+void MappedFile::prefetch(std::size_t begin, std::size_t end) const {
+#ifdef MADV_POPULATE_READ
+  const auto page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+  end = std::min(end, size_);
+  const std::size_t first = begin / page * page;
+  if (data_ == nullptr || first >= end) return;
+  (void)::madvise(const_cast<std::byte*>(data_) + first, end - first, MADV_POPULATE_READ);
+#else
+  (void)begin, (void)end;
+#endif
+}
+
 MappedFile::~MappedFile() {
   if (data_ != nullptr) ::munmap(const_cast<std::byte*>(data_), size_);
 }

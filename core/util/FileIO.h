@@ -34,6 +34,9 @@ class MappedFile {
   // file again. A reader of a large file calls it behind itself, so that the file's pages do not
   // add up to the file's size on top of what it builds from them.
   void release(std::size_t begin, std::size_t end) const;
+  // Maps the bytes [begin, end) in at once, before a reader walks through them, rather than one
+  // page fault at a time (a hint: without it the pages fault in as they are read).
+  void prefetch(std::size_t begin, std::size_t end) const;
 
  private:
   std::filesystem::path path_;

@@ -692,7 +692,7 @@ TEST(VolumeFileOnDisk, LoadingGivesTheFilesPagesBackAsItReads) {
   EXPECT_LT(progress.peak, before + (100u << 20)) << "file " << file_bytes << " bytes";
 }
 
-TEST(MappedFile, ReleasedBytesReadTheSameAgain) {
+TEST(MappedFile, ReleasedAndPrefetchedBytesReadTheSame) {
   test::TempDir tmp;
   std::string bytes(3 * 4096 + 100, '\0');
   for (std::size_t i = 0; i < bytes.size(); ++i)
@@ -705,6 +705,10 @@ TEST(MappedFile, ReleasedBytesReadTheSameAgain) {
   file.release(5, 4096 + 7);  // no whole page inside: nothing to give back
   file.release(bytes.size(), 0);
   file.release(0, bytes.size() * 2);
+  EXPECT_EQ(file.text(), bytes);
+  file.prefetch(100, 2 * 4096 + 1);
+  file.prefetch(bytes.size(), bytes.size() + 4096);
+  file.prefetch(0, bytes.size() * 2);
   EXPECT_EQ(file.text(), bytes);
 }
 
