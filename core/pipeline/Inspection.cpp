@@ -325,8 +325,8 @@ InspectionResult runInspection(const InspectionConfig& config, Progress& progres
     const TsdVolume aligned = loadVolume(current_volume, progress).volume;
     const ShaftAxis axis = estimateShaftAxis(*model, {}, progress);
     const ChangeSet set = detectChanges(*model, aligned, &axis, change, progress);
-    // The comparison's scratch (gigabytes on a long shaft) is freed by now, but would stay
-    // resident beside the developed view's.
+    // The comparison's scratch is freed by now, but the heap would keep part of it resident
+    // beside the developed view's (0.27 GB of deep1000's peak).
     returnFreedMemory();
 
     // Images first, then changes.json and the summary: the files a reader looks for last.
