@@ -166,6 +166,7 @@ void DevelopedViewConfig::validate() const {
     bad("min_weight must be 1 .. 65535, got " + std::to_string(min_weight));
   if (min_size_px < 1 || min_size_px > 16384)
     bad("min_size_px must be 1 .. 16384, got " + std::to_string(min_size_px));
+  if (stretch_blocks == 0) bad("stretch_blocks must be >= 1");
 }
 
 std::optional<std::array<int, 2>> DisplacementGrid::cellAt(double bearing_deg,
@@ -201,50 +202,65 @@ DisplacementGrid sampleDisplacement(const TsdVolume& reference, const TsdVolume&
   DisplacementGrid g = gridGeometry(reference, current, axis, config);
   const std::size_t cells = g.displacement_m.size();
 
-  // The current's wall points: their cell and distance from the axis.
-  const SurfacePoints cur = extractSurfacePoints(current, progress);
-  progress.checkCancel();
-  const std::size_t n = cur.points.size();
-  std::vector<std::uint32_t> cell(n, kNoCell);
-  std::vector<float> radius(n, 0);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
-    for (std::size_t i = range.begin(); i < range.end(); ++i) {
-      if (current.voxel(current.nearestVoxel(cur.points[i])).weight < config.min_weight) continue;
-      const Eigen::Vector3d p = cur.origin + cur.points[i].cast<double>();
-      cell[i] = cellOf(g, axis, p, &radius[i]);
-    }
-  });
-  std::vector<float> innermost(cells, std::numeric_limits<float>::infinity());
-  for (std::size_t i = 0; i < n; ++i)
-    if (cell[i] != kNoCell) innermost[cell[i]] = std::min(innermost[cell[i]], radius[i]);
-  progress.checkCancel();
-
-  // The displacement of the innermost wall's points: the expensive part (trilinear lookups).
-  const Eigen::Vector3f cur_to_ref = (cur.origin - reference.origin()).cast<float>();
+  // The current's wall points, a stretch of whole rows at a time (a long shaft has tens of
+  // millions): each cell gets all of its points within one stretch, in extractSurfacePoints'
+  // order, so the cells come out as from all points at once.
+  const SurfacePointStretches stretches(current);
+  const auto rows_per_stretch =
+      static_cast<int>(std::clamp(std::floor(stretches.heightFor(config.stretch_blocks) / g.row_m),
+                                  1.0, static_cast<double>(g.height)));
+  const Eigen::Vector3f cur_to_ref = (current.origin() - reference.origin()).cast<float>();
   const auto max_follow = static_cast<float>(config.max_follow_m);
   const auto band = static_cast<float>(kInnermostBand_m);
-  std::vector<float> displacement(n, std::numeric_limits<float>::quiet_NaN());
-  ProgressCounter counter(progress, "developed view: displacement", n);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
-    if (progress.isCancelRequested()) return;
-    for (std::size_t i = range.begin(); i < range.end(); ++i) {
-      if (cell[i] == kNoCell || radius[i] > innermost[cell[i]] + band) continue;
-      if (const auto d = referenceDisplacement(reference, cur.points[i] + cur_to_ref,
-                                               cur.normals[i], max_follow))
-        displacement[i] = *d;
-    }
-    counter.add(range.size());
-  });
-  progress.checkCancel();
-
+  const double margin = current.voxelSize();  // so that a stretch holds its rows' points
+  std::vector<float> innermost(cells, std::numeric_limits<float>::infinity());
   std::vector<double> sum(cells, 0);
   std::vector<std::uint32_t> count(cells, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (cell[i] == kNoCell) continue;
-    if (g.coverage[cell[i]] == WallCoverage::None) g.coverage[cell[i]] = WallCoverage::CurrentOnly;
-    if (std::isnan(displacement[i])) continue;
-    sum[cell[i]] += static_cast<double>(displacement[i]);
-    ++count[cell[i]];
+  ProgressCounter counter(progress, "developed view: displacement",
+                          static_cast<std::size_t>(g.height));
+  for (int row0 = 0; row0 < g.height; row0 += rows_per_stretch) {
+    const int row1 = std::min(g.height, row0 + rows_per_stretch);
+    const SurfacePoints cur = stretches.extract(g.z_top - row1 * g.row_m - margin,
+                                                g.z_top - row0 * g.row_m + margin, progress);
+    const auto first_cell = static_cast<std::uint32_t>(g.index(0, row0));
+    const auto end_cell = static_cast<std::uint32_t>(g.index(0, row1));
+    const std::size_t n = cur.points.size();
+    std::vector<std::uint32_t> cell(n, kNoCell);
+    std::vector<float> radius(n, 0);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
+      for (std::size_t i = range.begin(); i < range.end(); ++i) {
+        if (current.voxel(current.nearestVoxel(cur.points[i])).weight < config.min_weight) continue;
+        const Eigen::Vector3d p = cur.origin + cur.points[i].cast<double>();
+        const std::uint32_t c = cellOf(g, axis, p, &radius[i]);
+        if (c >= first_cell && c < end_cell) cell[i] = c;  // another stretch's row otherwise
+      }
+    });
+    for (std::size_t i = 0; i < n; ++i)
+      if (cell[i] != kNoCell) innermost[cell[i]] = std::min(innermost[cell[i]], radius[i]);
+    progress.checkCancel();
+
+    // The displacement of the innermost wall's points: the expensive part (trilinear lookups).
+    std::vector<float> displacement(n, std::numeric_limits<float>::quiet_NaN());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
+      if (progress.isCancelRequested()) return;
+      for (std::size_t i = range.begin(); i < range.end(); ++i) {
+        if (cell[i] == kNoCell || radius[i] > innermost[cell[i]] + band) continue;
+        if (const auto d = referenceDisplacement(reference, cur.points[i] + cur_to_ref,
+                                                 cur.normals[i], max_follow))
+          displacement[i] = *d;
+      }
+    });
+    progress.checkCancel();
+
+    for (std::size_t i = 0; i < n; ++i) {
+      if (cell[i] == kNoCell) continue;
+      if (g.coverage[cell[i]] == WallCoverage::None)
+        g.coverage[cell[i]] = WallCoverage::CurrentOnly;
+      if (std::isnan(displacement[i])) continue;
+      sum[cell[i]] += static_cast<double>(displacement[i]);
+      ++count[cell[i]];
+    }
+    counter.add(static_cast<std::size_t>(row1 - row0));
   }
   for (std::size_t c = 0; c < cells; ++c)
     if (count[c] > 0) {

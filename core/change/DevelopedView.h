@@ -39,6 +39,9 @@ struct DevelopedViewConfig {
   // Current wall points whose voxel was seen fewer times are skipped: single outliers leave
   // small surfaces floating in the shaft that a ray from the axis would take for the wall.
   int min_weight = 2;
+  // The current's wall is read a stretch of rows at a time, holding the points of about this
+  // many blocks at once (a few tens of megabytes at the default); the view does not depend on it.
+  std::size_t stretch_blocks = 65536;
   int min_size_px = 600;  // the data's shorter side is scaled up to at least this (integer)
   bool annotate = true;   // title, axes, legend
   std::string title;      // empty: "Developed view of the shaft wall"

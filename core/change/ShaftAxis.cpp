@@ -116,6 +116,7 @@ void ShaftAxisConfig::validate() const {
   if (!(max_normal_z > 0 && max_normal_z <= 1))
     throw std::invalid_argument("shaft axis max_normal_z must be in (0, 1], got " +
                                 std::to_string(max_normal_z));
+  if (stretch_blocks == 0) throw std::invalid_argument("shaft axis stretch_blocks must be >= 1");
 }
 
 ShaftAxis::ShaftAxis(std::vector<Sample> samples, double bin_m)
@@ -192,64 +193,132 @@ double ShaftAxis::zMax() const {
   return samples_.empty() ? 0 : samples_.back().z;
 }
 
-ShaftAxis estimateShaftAxis(const SurfacePoints& wall, const ShaftAxisConfig& config) {
-  config.validate();
-  auto is_wall = [&](std::size_t i) {
+namespace {
+
+// Wall points binned by height (relative to the points' origin, like their z): per bin every
+// stride-th point, so that a bin keeps at most kMaxPointsPerBin.
+class WallBins {
+ public:
+  WallBins(const ShaftAxisConfig& config, double z_lo, double z_hi)
+      : config_(config),
+        z_lo_(z_lo),
+        count_(static_cast<std::size_t>(std::floor((z_hi - z_lo) / config.bin_m)) + 1),
+        pts_(count_.size()) {}
+
+  static bool isWall(const SurfacePoints& wall, std::size_t i, const ShaftAxisConfig& config) {
     return std::abs(static_cast<double>(wall.normals[i].z())) <= config.max_normal_z;
-  };
-  auto z_of = [&](std::size_t i) { return static_cast<double>(wall.points[i].z()); };
-  double z_lo = 0, z_hi = 0;  // relative to the origin
+  }
+  std::size_t size() const { return count_.size(); }
+  std::size_t binOf(const SurfacePoints& wall, std::size_t i) const {
+    return std::min(size() - 1,
+                    static_cast<std::size_t>((static_cast<double>(wall.points[i].z()) - z_lo_) /
+                                             config_.bin_m));
+  }
+  // Samples the bins [b0, b1) from `wall`, which must hold all of their points.
+  void add(const SurfacePoints& wall, std::size_t b0, std::size_t b1) {
+    auto mine = [&](std::size_t i, std::size_t* b) {
+      if (!isWall(wall, i, config_)) return false;
+      *b = binOf(wall, i);
+      return *b >= b0 && *b < b1;
+    };
+    std::size_t b = 0;
+    for (std::size_t i = 0; i < wall.points.size(); ++i)
+      if (mine(i, &b)) ++count_[b];
+    std::vector<std::size_t> seen(b1 - b0, 0), stride(b1 - b0);
+    for (std::size_t k = b0; k < b1; ++k) {
+      stride[k - b0] =
+          std::max<std::size_t>(1, (count_[k] + kMaxPointsPerBin - 1) / kMaxPointsPerBin);
+      pts_[k].reserve(count_[k] / stride[k - b0] + 1);
+    }
+    const Eigen::Vector2d origin_xy = wall.origin.head<2>();
+    for (std::size_t i = 0; i < wall.points.size(); ++i)
+      if (mine(i, &b) && seen[b - b0]++ % stride[b - b0] == 0)
+        pts_[b].push_back(origin_xy + wall.points[i].head<2>().cast<double>());
+  }
+  // The axis through the bins' centres; `origin_z` places the points' z in the world.
+  ShaftAxis fit(double origin_z) const {
+    const double lo = origin_z + z_lo_;
+    std::vector<ShaftAxis::Sample> samples(size());
+    tbb::parallel_for(std::size_t{0}, size(), [&](std::size_t b) {
+      samples[b] =
+          fitBin(pts_[b], lo + (static_cast<double>(b) + 0.5) * config_.bin_m, config_.min_points);
+    });
+    fillAndSmooth(samples);
+    return ShaftAxis(std::move(samples), config_.bin_m);
+  }
+
+ private:
+  const ShaftAxisConfig& config_;
+  double z_lo_;
+  std::vector<std::size_t> count_;
+  std::vector<std::vector<Eigen::Vector2d>> pts_;
+};
+
+// The lowest and highest z of the wall points (relative to their origin); false without any.
+bool wallZRange(const SurfacePoints& wall, const ShaftAxisConfig& config, double* lo, double* hi) {
   bool any = false;
   for (std::size_t i = 0; i < wall.points.size(); ++i) {
-    if (!is_wall(i)) continue;
-    z_lo = any ? std::min(z_lo, z_of(i)) : z_of(i);
-    z_hi = any ? std::max(z_hi, z_of(i)) : z_of(i);
+    if (!WallBins::isWall(wall, i, config)) continue;
+    const auto z = static_cast<double>(wall.points[i].z());
+    *lo = any ? std::min(*lo, z) : z;
+    *hi = any ? std::max(*hi, z) : z;
     any = true;
   }
-  if (!any)
-    throw std::invalid_argument(
-        "the reference volume holds no wall surface to estimate the shaft axis from");
-
-  const double lo = wall.origin.z() + z_lo;
-  const auto bins = static_cast<std::size_t>(std::floor((z_hi - z_lo) / config.bin_m)) + 1;
-  auto bin_of = [&](std::size_t i) {
-    return std::min(bins - 1, static_cast<std::size_t>((z_of(i) - z_lo) / config.bin_m));
-  };
-  // Two passes: count, then keep every stride-th point of each bin (at most kMaxPointsPerBin).
-  std::vector<std::size_t> count(bins, 0);
-  for (std::size_t i = 0; i < wall.points.size(); ++i)
-    if (is_wall(i)) ++count[bin_of(i)];
-  std::vector<std::vector<Eigen::Vector2d>> pts(bins);
-  std::vector<std::size_t> seen(bins, 0), stride(bins);
-  for (std::size_t b = 0; b < bins; ++b) {
-    stride[b] = std::max<std::size_t>(1, (count[b] + kMaxPointsPerBin - 1) / kMaxPointsPerBin);
-    pts[b].reserve(count[b] / stride[b] + 1);
-  }
-  const Eigen::Vector2d origin_xy = wall.origin.head<2>();
-  for (std::size_t i = 0; i < wall.points.size(); ++i) {
-    if (!is_wall(i)) continue;
-    const std::size_t b = bin_of(i);
-    if (seen[b]++ % stride[b] == 0)
-      pts[b].push_back(origin_xy + wall.points[i].head<2>().cast<double>());
-  }
-
-  std::vector<ShaftAxis::Sample> samples(bins);
-  tbb::parallel_for(std::size_t{0}, bins, [&](std::size_t b) {
-    samples[b] =
-        fitBin(pts[b], lo + (static_cast<double>(b) + 0.5) * config.bin_m, config.min_points);
-  });
-  fillAndSmooth(samples);
-  return ShaftAxis(std::move(samples), config.bin_m);
+  return any;
 }
 
+[[noreturn]] void throwNoWall() {
+  throw std::invalid_argument(
+      "the reference volume holds no wall surface to estimate the shaft axis from");
+}
+
+}  // namespace
+
+ShaftAxis estimateShaftAxis(const SurfacePoints& wall, const ShaftAxisConfig& config) {
+  config.validate();
+  double z_lo = 0, z_hi = 0;
+  if (!wallZRange(wall, config, &z_lo, &z_hi)) throwNoWall();
+  WallBins bins(config, z_lo, z_hi);
+  bins.add(wall, 0, bins.size());
+  return bins.fit(wall.origin.z());
+}
+
+// The same as from extractSurfacePoints(reference), to the bit, holding one stretch of the
+// wall at a time: the bins are fixed by the lowest and highest wall points, found from the
+// stretches at either end, then filled a run of whole bins at a time.
 ShaftAxis estimateShaftAxis(const TsdVolume& reference, const ShaftAxisConfig& config,
                             Progress& progress) {
   config.validate();
   if (reference.blockCount() == 0)
     throw std::invalid_argument("the reference volume is empty: no shaft axis can be estimated");
-  const SurfacePoints wall = extractSurfacePoints(reference, progress);
+  const SurfacePointStretches stretches(reference);
+  const double height = stretches.heightFor(config.stretch_blocks);
+  const double origin_z = reference.origin().z();
+  const double margin = reference.voxelSize();  // so that a stretch holds its bins' points
+  double z_lo = 0, z_hi = 0, unused = 0;
+  bool found = false;
+  for (double z = stretches.zMin(); !found && z <= stretches.zMax(); z += height)
+    found = wallZRange(stretches.extract(z, z + height, progress), config, &z_lo, &unused);
+  if (!found) throwNoWall();
+  found = false;
+  for (double z = stretches.zMax(); !found && z >= stretches.zMin(); z -= height)
+    found = wallZRange(stretches.extract(z - height, z, progress), config, &unused, &z_hi);
+
+  WallBins bins(config, z_lo, z_hi);
+  const auto per_stretch =
+      std::max<std::size_t>(1, static_cast<std::size_t>(std::floor(height / config.bin_m)));
+  ProgressCounter counter(progress, "shaft axis: wall points", bins.size());
+  for (std::size_t b0 = 0; b0 < bins.size(); b0 += per_stretch) {
+    const std::size_t b1 = std::min(bins.size(), b0 + per_stretch);
+    const double lo = origin_z + z_lo + static_cast<double>(b0) * config.bin_m - margin;
+    const double hi = b1 == bins.size()
+                          ? origin_z + z_hi + margin
+                          : origin_z + z_lo + static_cast<double>(b1) * config.bin_m + margin;
+    bins.add(stretches.extract(lo, hi, progress), b0, b1);
+    counter.add(b1 - b0);
+  }
   progress.checkCancel();
-  return estimateShaftAxis(wall, config);
+  return bins.fit(origin_z);
 }
 
 }  // namespace sw

@@ -25,6 +25,9 @@ struct ShaftAxisConfig {
   std::size_t min_points = 50;  // a bin with fewer wall points is interpolated
   // Points whose normal has |n_z| above this are floors, tops of buntons and ledges: not wall.
   double max_normal_z = 0.5;
+  // The wall is read a stretch of height at a time, holding the points of about this many
+  // blocks at once (a few tens of megabytes at the default); the axis does not depend on it.
+  std::size_t stretch_blocks = 65536;
 
   // Throws std::invalid_argument naming the bad parameter.
   void validate() const;

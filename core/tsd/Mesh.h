@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 #include "core/geometry/PointCloud.h"
@@ -76,5 +77,34 @@ struct SurfacePoints {
 // the order (edge axis, z, y, x).
 SurfacePoints extractSurfacePoints(const TsdVolume& volume,
                                    Progress& progress = NullProgress::instance());
+
+// The same zero crossings a stretch of height at a time, for volumes too long to hold all of
+// their points at once: a shaft a kilometre deep at 2 cm has some 70 million (1.7 GB). The
+// volume must outlive this and stay unchanged.
+class SurfacePointStretches {
+ public:
+  // Sorts the blocks by height and computes their occupancy masks: about 140 bytes a block,
+  // against some 900 for extractSurfacePoints' points and edge masks.
+  explicit SurfacePointStretches(const TsdVolume& volume);
+  ~SurfacePointStretches();
+  SurfacePointStretches(const SurfacePointStretches&) = delete;
+  SurfacePointStretches& operator=(const SurfacePointStretches&) = delete;
+
+  // World z bounds of every point the blocks can hold; +inf and -inf for an empty volume.
+  double zMin() const;
+  double zMax() const;
+  // A stretch height that holds about `blocks` blocks on average (at least one block layer).
+  double heightFor(std::size_t blocks) const;
+  // The points of extractSurfacePoints whose world z (origin.z() + point.z(), in double) lies in
+  // [z_lo, z_hi], in the same order. Runs in parallel; throws Cancelled when a cancel is
+  // requested, std::invalid_argument for a NaN bound.
+  SurfacePoints extract(double z_lo_world, double z_hi_world,
+                        const Progress& progress = NullProgress::instance()) const;
+
+ private:
+  struct Index;
+  const TsdVolume& volume_;
+  std::unique_ptr<Index> index_;
+};
 
 }  // namespace sw

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -14,6 +15,7 @@
 #include "core/change/DevelopedView.h"
 #include "core/change/ShaftAxis.h"
 #include "core/sim/ShaftModel.h"
+#include "core/tsd/Mesh.h"
 #include "core/tsd/SensorModel.h"
 #include "support/ShaftScenes.h"
 #include "support/TestSupport.h"
@@ -262,7 +264,55 @@ TEST(ShaftAxis, Errors) {
       "evenly spaced");
 }
 
+// Read a few blocks at a time, the wall gives the same axis to the bit as from all of its points
+// at once (how a kilometre of shaft is read).
+TEST(ShaftAxis, ReadInStretchesIsTheSameAsFromAllWallPoints) {
+  const Scene& s = Scene::get();
+  const ShaftAxis whole = estimateShaftAxis(extractSurfacePoints(s.reference));
+  ShaftAxisConfig small;
+  small.stretch_blocks = 64;  // one block layer, 16 cm, a stretch
+  for (const ShaftAxis& axis : {s.axis, estimateShaftAxis(s.reference, small)}) {
+    ASSERT_EQ(axis.samples().size(), whole.samples().size());
+    for (std::size_t i = 0; i < whole.samples().size(); ++i) {
+      const ShaftAxis::Sample &a = axis.samples()[i], &b = whole.samples()[i];
+      EXPECT_EQ(a.z, b.z) << i;
+      EXPECT_EQ(a.centre, b.centre) << i;
+      EXPECT_EQ(a.radius_m, b.radius_m) << i;
+      EXPECT_EQ(a.points, b.points) << i;
+      EXPECT_EQ(a.fit, b.fit) << i;
+    }
+  }
+  ShaftAxisConfig none;
+  none.stretch_blocks = 0;
+  expectInvalidArgument([&] { estimateShaftAxis(s.reference, none); }, "stretch_blocks");
+}
+
 // ---- developed view -----------------------------------------------------------------------
+
+// The same cells to the bit whether the current's wall is read one block layer at a time or all
+// at once.
+TEST(DevelopedView, ReadInStretchesIsTheSameAsAtOnce) {
+  const Scene& s = Scene::get();
+  DevelopedViewConfig at_once, small;
+  at_once.stretch_blocks = std::size_t{1} << 40;
+  small.stretch_blocks = 64;
+  const DisplacementGrid a = sampleDisplacement(s.reference, s.current, s.axis, at_once);
+  const DisplacementGrid b = sampleDisplacement(s.reference, s.current, s.axis, small);
+  ASSERT_EQ(a.displacement_m.size(), b.displacement_m.size());
+  EXPECT_GT(a.comparedFraction(), 0.6);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < a.displacement_m.size(); ++i) {
+    const float x = a.displacement_m[i], y = b.displacement_m[i];
+    differ += a.coverage[i] != b.coverage[i] ||
+              (std::isnan(x) ? !std::isnan(y) : std::memcmp(&x, &y, sizeof x) != 0);
+  }
+  EXPECT_EQ(differ, 0u);
+  EXPECT_EQ(a.filled, b.filled);
+  DevelopedViewConfig none;
+  none.stretch_blocks = 0;
+  expectInvalidArgument([&] { sampleDisplacement(s.reference, s.current, s.axis, none); },
+                        "stretch_blocks");
+}
 
 TEST(DevelopedView, DisplacementAtTheChangesAndNoneElsewhere) {
   const Scene& s = Scene::get();

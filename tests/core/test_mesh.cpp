@@ -875,6 +875,77 @@ TEST(ExtractSurfacePoints, NeedNoCompleteCell) {
   EXPECT_GT(a.min_normal_dot, 0.0);
 }
 
+// The stretches are the whole extraction cut by height: for any range the points with z in it,
+// in the same order, whatever the stretch height. A sphere's crossings at every height, with an
+// origin that is not a multiple of a block.
+TEST(SurfacePointStretches, ExtractIsTheWholeExtractionCutByHeight) {
+  const double voxel = 0.02;
+  const Eigen::Vector3d origin(3.0, -2.0, -101.37);
+  const Sphere sphere{origin + Eigen::Vector3d(0.0031, 0.0123, -0.0071), 0.45};
+  const TsdVolume volume = buildVolume(sphereSpec(sphere, voxel, origin));
+  const SurfacePoints all = extractSurfacePoints(volume);
+  ASSERT_GT(all.points.size(), 5000u);
+  const SurfacePointStretches stretches(volume);
+  auto cut = [&](double lo, double hi) {
+    SurfacePoints out;
+    for (std::size_t i = 0; i < all.points.size(); ++i) {
+      const double z = all.origin.z() + static_cast<double>(all.points[i].z());
+      if (z < lo || z > hi) continue;
+      out.points.push_back(all.points[i]);
+      out.normals.push_back(all.normals[i]);
+    }
+    return out;
+  };
+  double z_min = INFINITY, z_max = -INFINITY;
+  for (const Eigen::Vector3f& p : all.points) {
+    z_min = std::min(z_min, all.origin.z() + static_cast<double>(p.z()));
+    z_max = std::max(z_max, all.origin.z() + static_cast<double>(p.z()));
+  }
+  EXPECT_LE(stretches.zMin(), z_min);
+  EXPECT_GE(stretches.zMax(), z_max);
+  EXPECT_LT(stretches.zMax() - stretches.zMin(), 2 * sphere.radius + 3 * 8 * voxel);
+  // The lowest points lie on a block's lower face, so the bounds must allow for rounding.
+  EXPECT_TRUE(stretches.extract(stretches.zMin(), stretches.zMax()).points == all.points);
+
+  // Every stretch height, from one block layer to the whole, and ranges cut through voxels.
+  std::size_t pieces = 0;
+  for (const double height : {0.0, 0.05, 0.161, 0.5, 2.0}) {
+    SCOPED_TRACE(height);
+    const double step = std::max(height, 0.01);
+    for (double lo = stretches.zMin() - 0.1; lo < stretches.zMax(); lo += step, ++pieces) {
+      const SurfacePoints got = stretches.extract(lo, lo + height);
+      const SurfacePoints want = cut(lo, lo + height);
+      EXPECT_EQ(got.origin, all.origin);
+      ASSERT_EQ(got.points.size(), want.points.size()) << lo;
+      EXPECT_TRUE(got.points == want.points) << lo;
+      EXPECT_TRUE(got.normals == want.normals) << lo;
+    }
+  }
+  EXPECT_GT(pieces, 100u);
+  const SurfacePoints whole = stretches.extract(-INFINITY, INFINITY);
+  EXPECT_TRUE(whole.points == all.points);
+  EXPECT_TRUE(whole.normals == all.normals);
+  EXPECT_TRUE(stretches.extract(z_max + 0.001, z_max + 1).points.empty());
+  EXPECT_TRUE(stretches.extract(0.3, 0.2).points.empty());  // an empty range
+  EXPECT_THROW(stretches.extract(NAN, 0.0), std::invalid_argument);
+
+  // A height for about 100 blocks: the volume's extent over its blocks, at least one layer.
+  EXPECT_NEAR(
+      stretches.heightFor(100),
+      (stretches.zMax() - stretches.zMin()) * 100.0 / static_cast<double>(volume.blockCount()),
+      1e-9);
+  EXPECT_NEAR(stretches.heightFor(1), 8 * voxel, 1e-6);  // the voxel size is a float
+
+  RecordingProgress cancelled;
+  cancelled.cancel = true;
+  EXPECT_THROW(stretches.extract(-INFINITY, INFINITY, cancelled), Cancelled);
+
+  const TsdVolume empty(configFor(voxel));
+  const SurfacePointStretches none(empty);
+  EXPECT_TRUE(none.extract(-INFINITY, INFINITY).points.empty());
+  EXPECT_GT(none.zMin(), none.zMax());
+}
+
 // ---- PLY -------------------------------------------------------------------------------------
 
 std::size_t headerLength(const std::string& bytes) {
