@@ -204,20 +204,21 @@ class TestShaftView : public QObject {
   }
 
   void lodDecimatesToTheBudgetAndKeepsTheWall() {
-    const sw::TriangleMesh fine = cylinder(kRadius, kDepth, 0.02);  // ~500k triangles
+    const auto fine = std::make_shared<const sw::TriangleMesh>(
+        cylinder(kRadius, kDepth, 0.02));  // ~500k triangles
     sw::ui::MeshLodConfig config;
     config.coarse_triangles = 20'000;
     config.band_height_m = 2.0;
-    std::vector<float> disp(fine.vertices.size(), 0.01f);
+    const auto disp = std::make_shared<const std::vector<float>>(fine->vertices.size(), 0.01f);
     const sw::ui::MeshLod lod = sw::ui::buildMeshLod(fine, disp, config);
-    QCOMPARE(lod.fine_triangles, fine.triangles.size());
+    QCOMPARE(lod.fine_triangles, fine->triangles.size());
     QVERIFY2(lod.coarse_triangles > 10'000 && lod.coarse_triangles < 40'000,
              qPrintable(QString::number(lod.coarse_triangles)));
     // Bands of 2 m from the collar down: 0..-2, ..., -6..-8, and the whole mesh in them.
     QCOMPARE(lod.z_top, 2.0);  // the collar (z = 0) lies inside the first band below z_top
     std::size_t fine_sum = 0, coarse_sum = 0;
     for (std::size_t b = 0; b < lod.bandCount(); ++b) {
-      fine_sum += lod.fine[b].triangleCount();
+      fine_sum += lod.fineTriangleCount(b);
       coarse_sum += lod.coarse[b].triangleCount();
       for (std::size_t i = 0; i < lod.coarse[b].vertexCount(); ++i) {
         const float* p = &lod.coarse[b].points[3 * i];
@@ -225,7 +226,7 @@ class TestShaftView : public QObject {
         QVERIFY(std::abs(std::hypot(double{p[0]}, double{p[1]}) - kRadius) < 0.5 * lod.cluster_m);
         QCOMPARE(lod.coarse[b].displacement_mm[i], 10.0f);
       }
-      if (lod.fine[b].triangleCount() > 0) {
+      if (lod.fineTriangleCount(b) > 0) {
         QVERIFY(std::abs(lod.band_centre_xy[b].x()) < 0.05);
         QVERIFY(std::abs(lod.band_centre_xy[b].y()) < 0.05);
       }

@@ -12,6 +12,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 namespace sw::ui {
 namespace {
@@ -31,69 +32,71 @@ int bandOf(double z, double z_top, double band_height, int band_count) {
   return std::clamp(b, 0, band_count - 1);
 }
 
-// Cuts a surface into depth bands by triangle centroid, each band with its own compact vertex
-// arrays (a band's GPU buffer then holds only its own vertices).
-std::vector<MeshPart> splitIntoBands(const SceneSurface& s, double z_top, double band_height,
-                                     int band_count) {
-  // Counting sort of the triangles by band.
-  std::vector<std::uint32_t> band_of(s.triangles.size());
-  std::vector<std::size_t> start(static_cast<std::size_t>(band_count) + 1, 0);
-  for (std::size_t t = 0; t < s.triangles.size(); ++t) {
-    const Triangle& tri = s.triangles[t];
-    const double z = (double{s.points[tri[0]].z()} + double{s.points[tri[1]].z()} +
-                      double{s.points[tri[2]].z()}) /
+// The triangles of a surface sorted into depth bands by centroid (a counting sort, so each
+// band keeps the surface's order): band b's are order[start[b]] .. order[start[b + 1] - 1].
+struct BandOrder {
+  std::vector<std::uint32_t> order;
+  std::vector<std::size_t> start;
+};
+template <typename PointOf>
+BandOrder sortIntoBands(std::span<const Triangle> triangles, PointOf point_of, double z_top,
+                        double band_height, int band_count) {
+  // The band of each triangle is found twice rather than stored: 4 bytes a triangle less.
+  auto band_of = [&](const Triangle& tri) {
+    const double z = (double{point_of(tri[0]).z()} + double{point_of(tri[1]).z()} +
+                      double{point_of(tri[2]).z()}) /
                      3.0;
-    band_of[t] = static_cast<std::uint32_t>(bandOf(z, z_top, band_height, band_count));
-    ++start[band_of[t] + 1];
-  }
-  for (std::size_t b = 1; b < start.size(); ++b)
-    start[b] += start[b - 1];
-  std::vector<std::uint32_t> order(s.triangles.size());
-  {
-    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t t = 0; t < s.triangles.size(); ++t)
-      order[fill[band_of[t]]++] = static_cast<std::uint32_t>(t);
-  }
+    return static_cast<std::size_t>(bandOf(z, z_top, band_height, band_count));
+  };
+  BandOrder out;
+  out.start.assign(static_cast<std::size_t>(band_count) + 1, 0);
+  for (const Triangle& tri : triangles)
+    ++out.start[band_of(tri) + 1];
+  for (std::size_t b = 1; b < out.start.size(); ++b)
+    out.start[b] += out.start[b - 1];
+  out.order.resize(triangles.size());
+  std::vector<std::size_t> fill(out.start.begin(), out.start.end() - 1);
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    out.order[fill[band_of(triangles[t])]++] = static_cast<std::uint32_t>(t);
+  return out;
+}
 
-  std::vector<MeshPart> parts(static_cast<std::size_t>(band_count));
-  const bool with_disp = !s.displacement_mm.empty();
-  // Per thread: the band-local index of each surface vertex (-1: not in the band yet), reset
-  // after each band through the list of vertices the band touched.
-  tbb::enumerable_thread_specific<std::vector<std::int32_t>> remaps(
-      [&] { return std::vector<std::int32_t>(s.points.size(), -1); });
-  tbb::parallel_for(tbb::blocked_range<int>(0, band_count, 1), [&](const auto& range) {
-    std::vector<std::int32_t>& local = remaps.local();
-    for (int b = range.begin(); b != range.end(); ++b) {
-      MeshPart& part = parts[static_cast<std::size_t>(b)];
-      const std::size_t begin = start[static_cast<std::size_t>(b)];
-      const std::size_t end = start[static_cast<std::size_t>(b) + 1];
-      part.triangles.reserve(3 * (end - begin));
-      std::vector<std::uint32_t> touched;
-      touched.reserve(end - begin);
-      for (std::size_t k = begin; k < end; ++k) {
-        for (const std::uint32_t v : s.triangles[order[k]]) {
-          if (local[v] < 0) {
-            local[v] = static_cast<std::int32_t>(touched.size());
-            touched.push_back(v);
-          }
-          part.triangles.push_back(local[v]);
-        }
-      }
-      part.points.resize(3 * touched.size());
-      part.normals.resize(3 * touched.size());
-      if (with_disp) part.displacement_mm.resize(touched.size());
-      for (std::size_t i = 0; i < touched.size(); ++i) {
-        const std::uint32_t v = touched[i];
-        for (int a = 0; a < 3; ++a) {
-          part.points[3 * i + a] = s.points[v][a];
-          part.normals[3 * i + a] = s.normals[v][a];
-        }
-        if (with_disp) part.displacement_mm[i] = s.displacement_mm[v];
-        local[v] = -1;
-      }
+// One band with its own compact vertex arrays (a band's GPU buffer then holds only its own
+// vertices), numbered in the order the band's triangles first use them. `vertex(v, p, n, d)`
+// gives vertex v's point, normal and displacement (mm).
+template <typename Vertex>
+MeshPart compactBand(std::span<const Triangle> triangles, std::span<const std::uint32_t> band,
+                     bool with_disp, Vertex vertex) {
+  MeshPart part;
+  part.triangles.reserve(3 * band.size());
+  std::unordered_map<std::uint32_t, std::int32_t> local;
+  local.reserve(band.size());
+  std::vector<std::uint32_t> touched;
+  touched.reserve(band.size());
+  for (const std::uint32_t t : band)
+    for (const std::uint32_t v : triangles[t]) {
+      const auto [it, added] = local.try_emplace(v, static_cast<std::int32_t>(touched.size()));
+      if (added) touched.push_back(v);
+      part.triangles.push_back(it->second);
     }
-  });
-  return parts;
+  part.points.resize(3 * touched.size());
+  part.normals.resize(3 * touched.size());
+  if (with_disp) part.displacement_mm.resize(touched.size());
+  for (std::size_t i = 0; i < touched.size(); ++i) {
+    Eigen::Vector3f p, n;
+    float d = 0;
+    vertex(touched[i], &p, &n, &d);
+    for (int a = 0; a < 3; ++a) {
+      part.points[3 * i + static_cast<std::size_t>(a)] = p[a];
+      part.normals[3 * i + static_cast<std::size_t>(a)] = n[a];
+    }
+    if (with_disp) part.displacement_mm[i] = d;
+  }
+  return part;
+}
+
+std::span<const std::uint32_t> bandTriangles(const BandOrder& o, std::size_t b) {
+  return std::span<const std::uint32_t>(o.order).subspan(o.start[b], o.start[b + 1] - o.start[b]);
 }
 
 // Plane quadric of the triangles around a cluster (Garland and Heckbert 1997): the squared
@@ -143,23 +146,34 @@ struct ClusteredSurface {
   double cell_m = 0;  // the cell size used
 };
 
-ClusteredSurface clusterVertices(const std::vector<Eigen::Vector3f>& pts,
-                                 std::span<const Eigen::Vector3f> normals,
-                                 const std::vector<float>& disp_mm, std::span<const Triangle> tris,
+// Cells of edge c over a box of `size`, per axis and in all.
+Eigen::Vector3i gridDims(const Eigen::Vector3d& size, double c) {
+  return Eigen::Vector3i((size / c).array().floor().cast<int>() + 1);
+}
+double gridCells(const Eigen::Vector3d& size, double c) {
+  return gridDims(size, c).cast<double>().prod();
+}
+
+// `point(v)` is vertex v in the scene frame, `disp_mm(v)` its displacement (NaN unknown); both
+// are computed on the fly rather than copied, which for a long shaft is gigabytes.
+template <typename PointOf, typename DispOf>
+ClusteredSurface clusterVertices(std::size_t vertex_count, PointOf point,
+                                 std::span<const Eigen::Vector3f> normals, bool with_disp,
+                                 DispOf disp_mm, std::span<const Triangle> tris,
                                  const Bounds3d& box, double cell) {
   // A dense grid of cells over the bounds: a shaft is thin, so this stays small (survey122 at
   // 11 cm: about 4 million cells). Coarser cells when it would not.
   Eigen::Vector3d size = box.max - box.min;
-  auto dims = [&](double c) { return Eigen::Vector3i((size / c).array().floor().cast<int>() + 1); };
-  while (dims(cell).cast<double>().prod() > 64e6)
+  auto dims = [&](double c) { return gridDims(size, c); };
+  while (gridCells(size, cell) > 64e6)
     cell *= 1.25;
   const Eigen::Vector3i d = dims(cell);
   std::vector<std::int32_t> cell_cluster(static_cast<std::size_t>(d.prod()), -1);
-  std::vector<std::int32_t> vertex_cluster(pts.size());
+  std::vector<std::int32_t> vertex_cluster(vertex_count);
   std::vector<Cluster> clusters;
-  const bool with_disp = !disp_mm.empty();
-  for (std::size_t v = 0; v < pts.size(); ++v) {
-    const Eigen::Vector3d p = pts[v].cast<double>();
+  for (std::size_t v = 0; v < vertex_count; ++v) {
+    const Eigen::Vector3f pf = point(v);
+    const Eigen::Vector3d p = pf.cast<double>();
     Eigen::Vector3i c = ((p - box.min) / cell).array().floor().cast<int>();
     c = c.cwiseMax(0).cwiseMin(d - Eigen::Vector3i::Ones());
     const std::size_t key = static_cast<std::size_t>(c.x()) +
@@ -176,8 +190,8 @@ ClusteredSurface clusterVertices(const std::vector<Eigen::Vector3f>& pts,
     cl.sum += p;
     cl.normal += normals[v];
     ++cl.count;
-    if (with_disp && !std::isnan(disp_mm[v])) {
-      cl.disp_sum += static_cast<double>(disp_mm[v]);
+    if (with_disp && !std::isnan(disp_mm(v))) {
+      cl.disp_sum += static_cast<double>(disp_mm(v));
       ++cl.disp_count;
     }
   }
@@ -185,9 +199,10 @@ ClusteredSurface clusterVertices(const std::vector<Eigen::Vector3f>& pts,
   std::vector<Triangle> out;
   out.reserve(tris.size() / 8);
   for (const Triangle& t : tris) {
-    const Eigen::Vector3d p0 = pts[t[0]].cast<double>();
-    const Eigen::Vector3d e1 = pts[t[1]].cast<double>() - p0;
-    const Eigen::Vector3d e2 = pts[t[2]].cast<double>() - p0;
+    const Eigen::Vector3f q0 = point(t[0]), q1 = point(t[1]), q2 = point(t[2]);
+    const Eigen::Vector3d p0 = q0.cast<double>();
+    const Eigen::Vector3d e1 = q1.cast<double>() - p0;
+    const Eigen::Vector3d e2 = q2.cast<double>() - p0;
     const Eigen::Vector3d cross = e1.cross(e2);
     const double twice_area = cross.norm();
     std::array<std::uint32_t, 3> c{};
@@ -230,33 +245,52 @@ ClusteredSurface clusterVertices(const std::vector<Eigen::Vector3f>& pts,
 }  // namespace
 
 int MeshLod::bandAt(double z) const {
-  if (fine.empty()) return 0;
-  return bandOf(z, z_top, band_height_m, static_cast<int>(fine.size()));
+  if (coarse.empty()) return 0;
+  return bandOf(z, z_top, band_height_m, static_cast<int>(coarse.size()));
 }
 
-MeshLod buildMeshLod(const TriangleMesh& mesh, std::span<const float> displacement_m,
+std::size_t MeshLod::fineTriangleCount(std::size_t band) const {
+  return fine_start_[band + 1] - fine_start_[band];
+}
+
+MeshPart MeshLod::fineBand(std::size_t band) const {
+  const std::span<const std::uint32_t> tris(fine_order_.data() + fine_start_[band],
+                                            fineTriangleCount(band));
+  const TriangleMesh& m = *mesh_;
+  const float* disp = has_displacement ? displacement_->data() : nullptr;
+  return compactBand(m.triangles, tris, has_displacement,
+                     [&](std::uint32_t v, Eigen::Vector3f* p, Eigen::Vector3f* n, float* d) {
+                       *p = m.vertices[v] + shift_;
+                       *n = m.normals[v];
+                       if (disp != nullptr) *d = disp[v] * 1000.0f;
+                     });
+}
+
+MeshLod buildMeshLod(std::shared_ptr<const TriangleMesh> mesh_ptr,
+                     std::shared_ptr<const std::vector<float>> displacement_m,
                      const MeshLodConfig& config) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (!displacement_m.empty() && displacement_m.size() != mesh.vertices.size())
-    throw std::invalid_argument("displacement has " + std::to_string(displacement_m.size()) +
+  if (mesh_ptr == nullptr) throw std::invalid_argument("no mesh to build levels of detail from");
+  const TriangleMesh& mesh = *mesh_ptr;
+  if (displacement_m != nullptr && displacement_m->empty()) displacement_m = nullptr;
+  if (displacement_m != nullptr && displacement_m->size() != mesh.vertices.size())
+    throw std::invalid_argument("displacement has " + std::to_string(displacement_m->size()) +
                                 " values for " + std::to_string(mesh.vertices.size()) +
                                 " mesh vertices");
   MeshLod lod;
   lod.band_height_m = config.band_height_m;
-  lod.has_displacement = !displacement_m.empty();
-  if (mesh.empty()) return lod;
+  lod.has_displacement = displacement_m != nullptr;
+  lod.fine_start_.assign(1, 0);
+  if (mesh.empty()) {
+    lod.has_displacement = false;
+    return lod;
+  }
 
   // Scene frame: the vertices are relative to the mesh origin; the scene is relative to the
   // configured offset. The difference is small (both near the shaft), so float keeps precision.
-  const Eigen::Vector3f shift = (mesh.origin - config.scene_offset).cast<float>();
-  std::vector<Eigen::Vector3f> pts(mesh.vertices.size());
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    pts[i] = mesh.vertices[i] + shift;
-    lod.bounds.extend(pts[i].cast<double>());
-  }
-  std::vector<float> disp_mm(displacement_m.size());
-  for (std::size_t i = 0; i < disp_mm.size(); ++i)
-    disp_mm[i] = displacement_m[i] * 1000.0f;
+  lod.shift_ = (mesh.origin - config.scene_offset).cast<float>();
+  for (const Eigen::Vector3f& v : mesh.vertices)
+    lod.bounds.extend((v + lod.shift_).cast<double>());
 
   // Bands on multiples of the band height, so their borders sit at round depths.
   const double h = config.band_height_m;
@@ -264,23 +298,51 @@ MeshLod buildMeshLod(const TriangleMesh& mesh, std::span<const float> displaceme
   if (lod.z_top <= lod.bounds.max.z()) lod.z_top += h;
   const int bands = std::max(1, static_cast<int>(std::ceil((lod.z_top - lod.bounds.min.z()) / h)));
 
+  // The fine level is the mesh itself, held and not copied: a band's compact arrays are made
+  // when it is first shown (fineBand). A kilometre of shaft at 2 cm has some 100 million
+  // triangles, and a copy of them all would double what the view holds.
   const std::span<const Triangle> tris(mesh.triangles);
-  lod.fine = splitIntoBands({pts, mesh.normals, disp_mm, tris}, lod.z_top, h, bands);
+  const Eigen::Vector3f shift = lod.shift_;
+  BandOrder fine = sortIntoBands(
+      tris, [&](std::uint32_t v) -> Eigen::Vector3f { return mesh.vertices[v] + shift; }, lod.z_top,
+      h, bands);
+  lod.fine_order_ = std::move(fine.order);
+  lod.fine_start_ = std::move(fine.start);
+  lod.mesh_ = std::move(mesh_ptr);
+  lod.displacement_ = std::move(displacement_m);
   lod.fine_triangles = mesh.triangles.size();
 
+  lod.coarse.resize(static_cast<std::size_t>(bands));
   if (mesh.triangles.size() <= config.coarse_triangles) {
-    lod.coarse = lod.fine;  // small enough: no decimation
+    // Small enough: no decimation, the coarse level is the fine one.
+    tbb::parallel_for(std::size_t{0}, lod.coarse.size(),
+                      [&](std::size_t b) { lod.coarse[b] = lod.fineBand(b); });
     lod.coarse_triangles = lod.fine_triangles;
   } else {
+    const float* disp = lod.has_displacement ? lod.displacement_->data() : nullptr;
     // About 2.6 triangles per cell of the wall's area (two per clustered vertex, and a tilted
     // wall crosses more cells than its area says), measured on the simulated shafts.
     const double area = surfaceArea(mesh);
     const double cell = std::max(
         config.min_cluster_m, std::sqrt(2.6 * area / static_cast<double>(config.coarse_triangles)));
-    const ClusteredSurface c = clusterVertices(pts, mesh.normals, disp_mm, tris, lod.bounds, cell);
+    const ClusteredSurface c = clusterVertices(
+        mesh.vertices.size(),
+        [&](std::size_t v) -> Eigen::Vector3f { return mesh.vertices[v] + shift; }, mesh.normals,
+        disp != nullptr, [&](std::size_t v) { return disp[v] * 1000.0f; }, tris, lod.bounds, cell);
     lod.cluster_m = c.cell_m;
-    lod.coarse =
-        splitIntoBands({c.points, c.normals, c.displacement_mm, c.triangles}, lod.z_top, h, bands);
+    const std::span<const Triangle> ctris(c.triangles);
+    const BandOrder order = sortIntoBands(
+        ctris, [&](std::uint32_t v) { return c.points[v]; }, lod.z_top, h, bands);
+    const bool with_disp = !c.displacement_mm.empty();
+    tbb::parallel_for(std::size_t{0}, lod.coarse.size(), [&](std::size_t b) {
+      lod.coarse[b] =
+          compactBand(ctris, bandTriangles(order, b), with_disp,
+                      [&](std::uint32_t v, Eigen::Vector3f* p, Eigen::Vector3f* n, float* d) {
+                        *p = c.points[v];
+                        *n = c.normals[v];
+                        if (with_disp) *d = c.displacement_mm[v];
+                      });
+    });
     lod.coarse_triangles = c.triangles.size();
   }
   lod.band_centre_xy.assign(static_cast<std::size_t>(bands),

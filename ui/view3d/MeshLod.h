@@ -10,7 +10,8 @@
 //   (Lindstrom 2000, "Out-of-core simplification of large polygonal models"; the method of
 //   vtkQuadricClustering, written here on our own arrays so it can run on a worker thread and
 //   in one linear pass) to a triangle budget that llvmpipe redraws at >= 20 frames/s;
-// - fine: the full-resolution triangles.
+// - fine: the full-resolution triangles, taken from the mesh when a band is first shown (the
+//   mesh is held, not copied: a kilometre of shaft has some 100 million triangles).
 // The view shows the coarse bands while the camera moves. Once it stands still, the bands in view
 // whose coarse level would show (a cluster spans more than a pixel from the camera) get full
 // resolution, those at the slice's depth first, within a triangle budget
@@ -22,6 +23,7 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -65,7 +67,6 @@ struct MeshLod {
   double band_height_m = 0;
   double cluster_m = 0;          // edge of a clustering cell used for the coarse level
   std::vector<MeshPart> coarse;  // one per band, band 0 at the top
-  std::vector<MeshPart> fine;    // the same bands at full resolution
   // Mean x, y of each band's vertices (scene frame): the shaft axis where the band holds a whole
   // ring of wall; NaN for an empty band.
   std::vector<Eigen::Vector2d> band_centre_xy;
@@ -73,17 +74,32 @@ struct MeshLod {
   bool has_displacement = false;
   double seconds = 0;  // time to build (wall clock)
 
-  std::size_t bandCount() const { return fine.size(); }
+  std::size_t bandCount() const { return coarse.size(); }
+  // The fine level of a band: the full-resolution triangles whose centroid lies in it, made from
+  // the mesh on each call (the mesh is held, not copied). Safe to call from any thread.
+  std::size_t fineTriangleCount(std::size_t band) const;
+  MeshPart fineBand(std::size_t band) const;
   // The band holding a scene z, clamped to the bands.
   int bandAt(double z) const;
   // Scene z range of a band.
   double bandTop(int band) const { return z_top - band * band_height_m; }
   double bandBottom(int band) const { return z_top - (band + 1) * band_height_m; }
+
+ private:
+  friend MeshLod buildMeshLod(std::shared_ptr<const TriangleMesh>,
+                              std::shared_ptr<const std::vector<float>>, const MeshLodConfig&);
+  std::shared_ptr<const TriangleMesh> mesh_;
+  std::shared_ptr<const std::vector<float>> displacement_;  // null without displacement
+  Eigen::Vector3f shift_ = Eigen::Vector3f::Zero();         // mesh frame to scene frame
+  std::vector<std::uint32_t> fine_order_;  // the mesh's triangles by band (counting sort)
+  std::vector<std::size_t> fine_start_;    // band b's are fine_order_[fine_start_[b] ..]
 };
 
-// `displacement_m` is empty or holds one value per mesh vertex (metres, NaN unknown). Throws
-// std::invalid_argument when its size does not match. An empty mesh gives an empty MeshLod.
-MeshLod buildMeshLod(const TriangleMesh& mesh, std::span<const float> displacement_m,
+// `displacement_m` is null, empty or holds one value per mesh vertex (metres, NaN unknown).
+// The result holds on to both (the fine level is made from them). Throws std::invalid_argument
+// when the sizes do not match or there is no mesh. An empty mesh gives an empty MeshLod.
+MeshLod buildMeshLod(std::shared_ptr<const TriangleMesh> mesh,
+                     std::shared_ptr<const std::vector<float>> displacement_m,
                      const MeshLodConfig& config = {});
 
 }  // namespace sw::ui

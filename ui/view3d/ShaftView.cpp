@@ -463,9 +463,7 @@ void ShaftView::setMesh(bool current, std::shared_ptr<const TriangleMesh> mesh,
   watcher->setFuture(QtConcurrent::run(
       &m->lod_pool, [mesh = slot.mesh, disp = slot.displacement, config]() -> LodResult {
         try {
-          const std::span<const float> d =
-              disp ? std::span<const float>(*disp) : std::span<const float>();
-          return {std::make_shared<const MeshLod>(buildMeshLod(*mesh, d, config)), {}};
+          return {std::make_shared<const MeshLod>(buildMeshLod(mesh, disp, config)), {}};
         } catch (const std::exception& e) {
           return {nullptr, QString::fromUtf8(e.what())};
         }
@@ -623,7 +621,7 @@ void ShaftView::chooseLevelsOfDetail() {
     std::vector<Candidate> candidates;
     std::size_t total = 0;
     for (std::size_t b = 0; b < lod->bandCount(); ++b) {
-      if (lod->coarse[b].empty() && lod->fine[b].empty()) continue;
+      if (lod->coarse[b].empty() && lod->fineTriangleCount(b) == 0) continue;
       const int band = static_cast<int>(b);
       const Eigen::Vector3d lo(lod->robust_bounds.min.x(), lod->robust_bounds.min.y(),
                                std::max(lod->bounds.min.z(), lod->bandBottom(band)));
@@ -653,8 +651,8 @@ void ShaftView::chooseLevelsOfDetail() {
     std::vector<bool> fine(lod->bandCount(), false);
     for (const Candidate& c : candidates) {
       const std::size_t extra =
-          lod->fine[c.band].triangleCount() -
-          std::min(lod->fine[c.band].triangleCount(), lod->coarse[c.band].triangleCount());
+          lod->fineTriangleCount(c.band) -
+          std::min(lod->fineTriangleCount(c.band), lod->coarse[c.band].triangleCount());
       if (total + extra > m_lod_options.still_triangles) continue;
       total += extra;
       fine[c.band] = true;

@@ -161,7 +161,7 @@ void SurfaceLayer::showLevels(const std::vector<bool>& fine, std::size_t keep_tr
   std::vector<std::size_t> idle;
   for (std::size_t i = 0; i < m_bands.size(); ++i) {
     if (!m_bands[i].fine) continue;
-    kept += m_lod->fine[i].triangleCount();
+    kept += m_lod->fineTriangleCount(i);
     if (!m_fine[i]) idle.push_back(i);
   }
   std::sort(idle.begin(), idle.end(), [this](std::size_t a, std::size_t b) {
@@ -169,7 +169,7 @@ void SurfaceLayer::showLevels(const std::vector<bool>& fine, std::size_t keep_tr
   });
   for (const std::size_t i : idle) {
     if (kept <= keep_triangles) break;
-    kept -= m_lod->fine[i].triangleCount();
+    kept -= m_lod->fineTriangleCount(i);
     m_renderer->RemoveActor(m_bands[i].fine);
     m_bands[i].fine = nullptr;
   }
@@ -187,11 +187,11 @@ void SurfaceLayer::apply() {
   m_pending = false;
   for (std::size_t i = 0; i < m_bands.size(); ++i) {
     Band& b = m_bands[i];
-    bool fine = m_fine[i] && !single && !m_lod->fine[i].empty();
+    bool fine = m_fine[i] && !single && m_lod->fineTriangleCount(i) > 0;
     if (fine && !b.fine && m_visible) {
-      const std::size_t n = m_lod->fine[i].triangleCount();
+      const std::size_t n = m_lod->fineTriangleCount(i);
       if (n <= budget || budget == kFineTrianglesPerFrame) {
-        b.fine = makeActor(m_lod->fine[i]);
+        b.fine = makeActor(m_lod->fineBand(i));
         budget -= std::min(budget, n);
       } else {
         fine = false;
@@ -210,7 +210,7 @@ std::size_t SurfaceLayer::drawnTriangles() const {
   for (std::size_t i = 0; i < m_bands.size(); ++i) {
     const Band& b = m_bands[i];
     if (b.coarse && b.coarse->GetVisibility() != 0) n += m_lod->coarse[i].triangleCount();
-    if (b.fine && b.fine->GetVisibility() != 0) n += m_lod->fine[i].triangleCount();
+    if (b.fine && b.fine->GetVisibility() != 0) n += m_lod->fineTriangleCount(i);
   }
   return n;
 }
