@@ -8,6 +8,8 @@
 #include "core/util/Error.h"
 // clang-format off
 #include "ui/MainWindow.h"
+
+#include <optional>
 // clang-format on
 
 #include <QAction>
@@ -101,6 +103,16 @@ std::vector<ChangeBox> changeBoxes(const InspectionData& data) {
   for (const DetectedChange& c : data.changes->set.changes)
     boxes.push_back(ChangeBox{c.id, c.kind, ReviewStatus::Pending, c.box});
   return boxes;
+}
+
+// The depth (metres below the collar) of the highest stretch of wall the shaft axis was fitted
+// to; nullopt without an axis.
+std::optional<double> wallTopDepth(const InspectionData& data) {
+  if (!data.axis) return std::nullopt;
+  const std::vector<ShaftAxis::Sample>& s = data.axis->samples();
+  for (auto it = s.rbegin(); it != s.rend(); ++it)
+    if (it->fit != ShaftAxis::Fit::Interpolated) return -it->z;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -443,6 +455,9 @@ void MainWindow::showInspection(std::shared_ptr<LoadedInspection> loaded) {
   m_view3d->setChanges(changeBoxes(d));
   if (d.current_mesh) m_view3d->setSurfaceMode(ShaftView::SurfaceMode::Displacement);
   m_slices->setVolumes(d.reference, d.current);
+  // The slices open at the top of the wall, not at the top of the volume: above the collar a
+  // scanner leaves little but free space and specks.
+  if (const std::optional<double> top = wallTopDepth(d)) showDepth(*top);
   if (d.changes) {
     // A project made before its inspection had run takes the parameters it was run with.
     if (m_project && m_project->parameters.empty()) {

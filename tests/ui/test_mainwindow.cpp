@@ -117,6 +117,10 @@ class TestMainWindow : public QObject {
     QVERIFY2(during_job.ticks() > 100, qPrintable(during_job.summary()));
     QVERIFY2(during_job.maxStallMs() < 100, qPrintable(during_job.summary()));
     QVERIFY(window.inspection() != nullptr);
+    // The slices open at the top of the wall (the demo's first metre), not at the top of the
+    // volume, which lies above the collar (measured: 0.10 m against -0.10 m).
+    const double opened_at = window.sliceViewer()->depth();
+    QVERIFY2(opened_at > 0 && opened_at < 1, qPrintable(QString::number(opened_at)));
 
     // Every required demo change is in the list (the demo has 4, plus the optional bunton).
     sw::ui::ChangeListPanel* list = window.changeList();
@@ -238,9 +242,9 @@ class TestMainWindow : public QObject {
     QVERIFY(!boxes.isEmpty());
     const QString text =
         boxes.front()->text() + QLatin1Char('\n') + boxes.front()->informativeText();
-    QVERIFY2(
-        text.contains(QStringLiteral("campaign.json")) && text.contains(QStringLiteral("missing key")),
-        qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("campaign.json")) &&
+                 text.contains(QStringLiteral("missing key")),
+             qPrintable(text));
   }
 
  private:
