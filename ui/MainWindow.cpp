@@ -8,8 +8,6 @@
 #include "core/util/Error.h"
 // clang-format off
 #include "ui/MainWindow.h"
-
-#include <optional>
 // clang-format on
 
 #include <QAction>
@@ -39,6 +37,7 @@
 #include <QUndoStack>
 #include <QUrl>
 #include <cmath>
+#include <optional>
 
 #include "ui/changes/ChangeListModel.h"
 #include "ui/changes/ChangeListPanel.h"

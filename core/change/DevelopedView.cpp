@@ -206,9 +206,6 @@ DisplacementGrid sampleDisplacement(const TsdVolume& reference, const TsdVolume&
   // millions): each cell gets all of its points within one stretch, in extractSurfacePoints'
   // order, so the cells come out as from all points at once.
   const SurfacePointStretches stretches(current);
-  const auto rows_per_stretch =
-      static_cast<int>(std::clamp(std::floor(stretches.heightFor(config.stretch_blocks) / g.row_m),
-                                  1.0, static_cast<double>(g.height)));
   const Eigen::Vector3f cur_to_ref = (current.origin() - reference.origin()).cast<float>();
   const auto max_follow = static_cast<float>(config.max_follow_m);
   const auto band = static_cast<float>(kInnermostBand_m);
@@ -218,8 +215,11 @@ DisplacementGrid sampleDisplacement(const TsdVolume& reference, const TsdVolume&
   std::vector<std::uint32_t> count(cells, 0);
   ProgressCounter counter(progress, "developed view: displacement",
                           static_cast<std::size_t>(g.height));
-  for (int row0 = 0; row0 < g.height; row0 += rows_per_stretch) {
-    const int row1 = std::min(g.height, row0 + rows_per_stretch);
+  // From the bottom row up, each stretch as many whole rows as about stretch_blocks hold.
+  for (int row1 = g.height; row1 > 0;) {
+    const double fit = std::floor(
+        stretches.heightAbove(g.z_top - row1 * g.row_m, config.stretch_blocks) / g.row_m);
+    const int row0 = row1 - static_cast<int>(std::clamp(fit, 1.0, static_cast<double>(row1)));
     const SurfacePoints cur = stretches.extract(g.z_top - row1 * g.row_m - margin,
                                                 g.z_top - row0 * g.row_m + margin, progress);
     const auto first_cell = static_cast<std::uint32_t>(g.index(0, row0));
@@ -261,6 +261,7 @@ DisplacementGrid sampleDisplacement(const TsdVolume& reference, const TsdVolume&
       ++count[cell[i]];
     }
     counter.add(static_cast<std::size_t>(row1 - row0));
+    row1 = row0;
   }
   for (std::size_t c = 0; c < cells; ++c)
     if (count[c] > 0) {

@@ -292,30 +292,38 @@ ShaftAxis estimateShaftAxis(const TsdVolume& reference, const ShaftAxisConfig& c
   if (reference.blockCount() == 0)
     throw std::invalid_argument("the reference volume is empty: no shaft axis can be estimated");
   const SurfacePointStretches stretches(reference);
-  const double height = stretches.heightFor(config.stretch_blocks);
+  const std::size_t blocks = config.stretch_blocks;
   const double origin_z = reference.origin().z();
   const double margin = reference.voxelSize();  // so that a stretch holds its bins' points
-  double z_lo = 0, z_hi = 0, unused = 0;
+  double z_lo = 0, z_hi = 0, unused = 0;        // relative to the origin, like the points' z
   bool found = false;
-  for (double z = stretches.zMin(); !found && z <= stretches.zMax(); z += height)
-    found = wallZRange(stretches.extract(z, z + height, progress), config, &z_lo, &unused);
+  for (double z = stretches.zMin(); !found && z <= stretches.zMax();) {
+    const double h = stretches.heightAbove(z, blocks);
+    found = wallZRange(stretches.extract(z, z + h, progress), config, &z_lo, &unused);
+    z += h;
+  }
   if (!found) throwNoWall();
   found = false;
-  for (double z = stretches.zMax(); !found && z >= stretches.zMin(); z -= height)
-    found = wallZRange(stretches.extract(z - height, z, progress), config, &unused, &z_hi);
+  for (double z = stretches.zMax(); !found && z >= stretches.zMin();) {
+    const double h = stretches.heightBelow(z, blocks);
+    found = wallZRange(stretches.extract(z - h, z, progress), config, &unused, &z_hi);
+    z -= h;
+  }
 
   WallBins bins(config, z_lo, z_hi);
-  const auto per_stretch =
-      std::max<std::size_t>(1, static_cast<std::size_t>(std::floor(height / config.bin_m)));
   ProgressCounter counter(progress, "shaft axis: wall points", bins.size());
-  for (std::size_t b0 = 0; b0 < bins.size(); b0 += per_stretch) {
-    const std::size_t b1 = std::min(bins.size(), b0 + per_stretch);
-    const double lo = origin_z + z_lo + static_cast<double>(b0) * config.bin_m - margin;
+  for (std::size_t b0 = 0; b0 < bins.size();) {
+    const double lo_world = origin_z + z_lo + static_cast<double>(b0) * config.bin_m;
+    const double fit = std::floor(stretches.heightAbove(lo_world, blocks) / config.bin_m);
+    const std::size_t b1 =
+        b0 + static_cast<std::size_t>(std::clamp(fit, 1.0, static_cast<double>(bins.size() - b0)));
+    const double lo = lo_world - margin;
     const double hi = b1 == bins.size()
                           ? origin_z + z_hi + margin
                           : origin_z + z_lo + static_cast<double>(b1) * config.bin_m + margin;
     bins.add(stretches.extract(lo, hi, progress), b0, b1);
     counter.add(b1 - b0);
+    b0 = b1;
   }
   progress.checkCancel();
   return bins.fit(origin_z);

@@ -86,6 +86,7 @@ class SurfacePointStretches {
   // Sorts the blocks by height and computes their occupancy masks: about 140 bytes a block,
   // against some 900 for extractSurfacePoints' points and edge masks.
   explicit SurfacePointStretches(const TsdVolume& volume);
+  SurfacePointStretches(TsdVolume&&) = delete;  // it keeps a reference
   ~SurfacePointStretches();
   SurfacePointStretches(const SurfacePointStretches&) = delete;
   SurfacePointStretches& operator=(const SurfacePointStretches&) = delete;
@@ -93,8 +94,11 @@ class SurfacePointStretches {
   // World z bounds of every point the blocks can hold; +inf and -inf for an empty volume.
   double zMin() const;
   double zMax() const;
-  // A stretch height that holds about `blocks` blocks on average (at least one block layer).
-  double heightFor(std::size_t blocks) const;
+  // The height from world z up (or down) whose block layers hold about `blocks` blocks, at
+  // least one layer: stretches stay near that size where blocks crowd (a station, specks above
+  // the collar) as where they are sparse.
+  double heightAbove(double z_world, std::size_t blocks) const;
+  double heightBelow(double z_world, std::size_t blocks) const;
   // The points of extractSurfacePoints whose world z (origin.z() + point.z(), in double) lies in
   // [z_lo, z_hi], in the same order. Runs in parallel; throws Cancelled when a cancel is
   // requested, std::invalid_argument for a NaN bound.
@@ -103,6 +107,8 @@ class SurfacePointStretches {
 
  private:
   struct Index;
+  double layerM() const;                      // height of a block layer (metres)
+  std::size_t layerAt(double z_world) const;  // clamped to the layers held
   const TsdVolume& volume_;
   std::unique_ptr<Index> index_;
 };

@@ -118,12 +118,47 @@ double SurfacePointStretches::zMax() const {
   return zMin() + (layers * kBlockSide + 1.0) * voxel;
 }
 
-double SurfacePointStretches::heightFor(std::size_t blocks) const {
-  const std::size_t n = index_->slots.size();
-  const double layer_m = kBlockSide * static_cast<double>(volume_.voxelSize());
-  if (n == 0) return layer_m;
-  const double height = (zMax() - zMin()) * static_cast<double>(blocks) / static_cast<double>(n);
-  return std::max(layer_m, height);
+double SurfacePointStretches::layerM() const {
+  return kBlockSide * static_cast<double>(volume_.voxelSize());
+}
+
+std::size_t SurfacePointStretches::layerAt(double z_world) const {
+  const auto layers = static_cast<double>(index_->first.size() - 1);
+  const double l = std::floor((z_world - volume_.origin().z()) / layerM()) -
+                   static_cast<double>(index_->layer_lo);
+  return static_cast<std::size_t>(std::clamp(l, 0.0, layers - 1));
+}
+
+double SurfacePointStretches::heightAbove(double z_world, std::size_t blocks) const {
+  const Index& ix = *index_;
+  if (ix.slots.empty() || !std::isfinite(z_world)) return layerM();
+  // The layers from z's up to `end` (exclusive) hold first[end] - first[l] blocks.
+  const std::size_t l = layerAt(z_world);
+  const std::size_t want = ix.first[l] + std::max<std::size_t>(blocks, 1);
+  const auto end = static_cast<std::size_t>(
+      std::lower_bound(ix.first.begin() + static_cast<std::ptrdiff_t>(l) + 1, ix.first.end() - 1,
+                       want) -
+      ix.first.begin());
+  const double top =
+      volume_.origin().z() + static_cast<double>(ix.layer_lo + static_cast<int>(end)) * layerM();
+  return std::max(layerM(), top - z_world);
+}
+
+double SurfacePointStretches::heightBelow(double z_world, std::size_t blocks) const {
+  const Index& ix = *index_;
+  if (ix.slots.empty() || !std::isfinite(z_world)) return layerM();
+  // The layers from `begin` up to z's (inclusive) hold first[l + 1] - first[begin] blocks.
+  const std::size_t l = layerAt(z_world);
+  const std::size_t have = ix.first[l + 1];
+  const std::size_t want = have > blocks ? have - std::max<std::size_t>(blocks, 1) : 0;
+  // The last layer start at or below `want`.
+  const auto begin = static_cast<std::size_t>(
+      std::upper_bound(ix.first.begin(), ix.first.begin() + static_cast<std::ptrdiff_t>(l) + 1,
+                       want) -
+      ix.first.begin() - 1);
+  const double bottom =
+      volume_.origin().z() + static_cast<double>(ix.layer_lo + static_cast<int>(begin)) * layerM();
+  return std::max(layerM(), z_world - bottom);
 }
 
 SurfacePoints SurfacePointStretches::extract(double z_lo_world, double z_hi_world,

@@ -929,12 +929,30 @@ TEST(SurfacePointStretches, ExtractIsTheWholeExtractionCutByHeight) {
   EXPECT_TRUE(stretches.extract(0.3, 0.2).points.empty());  // an empty range
   EXPECT_THROW(stretches.extract(NAN, 0.0), std::invalid_argument);
 
-  // A height for about 100 blocks: the volume's extent over its blocks, at least one layer.
-  EXPECT_NEAR(
-      stretches.heightFor(100),
-      (stretches.zMax() - stretches.zMin()) * 100.0 / static_cast<double>(volume.blockCount()),
-      1e-9);
-  EXPECT_NEAR(stretches.heightFor(1), 8 * voxel, 1e-6);  // the voxel size is a float
+  // Heights that hold about k blocks: at least k from where they start (unless the volume ends
+  // first), at least one layer, shorter where the sphere's layers hold more blocks (its middle).
+  auto blocksBetween = [&](double lo, double hi) {
+    std::size_t n = 0;
+    for (const BlockIndex& b : volume.blockIndices()) {
+      const double bottom = volume.origin().z() + 8 * voxel * b.z;
+      n += bottom + 8 * voxel > lo + 1e-9 && bottom < hi - 1e-9;
+    }
+    return n;
+  };
+  for (const std::size_t k : {std::size_t{1}, std::size_t{100}, std::size_t{1000}}) {
+    SCOPED_TRACE(k);
+    for (double z = stretches.zMin(); z < stretches.zMax(); z += 0.07) {
+      const double up = stretches.heightAbove(z, k), down = stretches.heightBelow(z, k);
+      EXPECT_GE(up, 8 * voxel - 1e-6);
+      EXPECT_GE(down, 8 * voxel - 1e-6);
+      EXPECT_GE(blocksBetween(z, z + up), std::min(k, blocksBetween(z, INFINITY))) << z;
+      EXPECT_GE(blocksBetween(z - down, z), std::min(k, blocksBetween(-INFINITY, z))) << z;
+    }
+  }
+  EXPECT_LT(stretches.heightAbove(sphere.centre.z(), 300),
+            stretches.heightAbove(stretches.zMin(), 300));
+  EXPECT_GE(stretches.heightAbove(stretches.zMin(), volume.blockCount()),
+            stretches.zMax() - stretches.zMin() - voxel);
 
   RecordingProgress cancelled;
   cancelled.cancel = true;

@@ -233,6 +233,38 @@ class TestShaftView : public QObject {
     }
     QCOMPARE(fine_sum, lod.fine_triangles);
     QCOMPARE(coarse_sum, lod.coarse_triangles);
+
+    // The fine bands, made on demand, are the mesh cut by centroid: every triangle once, in the
+    // band of its centroid, its corners and the displacement as in the mesh.
+    std::multiset<std::array<float, 9>> want, got;
+    for (const auto& t : fine->triangles) {
+      std::array<float, 9> k{};
+      for (int c = 0; c < 3; ++c)
+        for (int a = 0; a < 3; ++a)
+          k[3 * c + a] = fine->vertices[t[c]][a];
+      want.insert(k);
+    }
+    for (std::size_t b = 0; b < lod.bandCount(); ++b) {
+      const sw::ui::MeshPart part = lod.fineBand(b);
+      QCOMPARE(part.triangleCount(), lod.fineTriangleCount(b));
+      QCOMPARE(part.displacement_mm.size(), part.vertexCount());
+      for (const float d : part.displacement_mm)
+        QCOMPARE(d, 10.0f);
+      for (std::size_t t = 0; t < part.triangleCount(); ++t) {
+        std::array<float, 9> k{};
+        double z = 0;
+        for (int c = 0; c < 3; ++c) {
+          const auto v = static_cast<std::size_t>(part.triangles[3 * t + c]);
+          for (int a = 0; a < 3; ++a)
+            k[3 * c + a] = part.points[3 * v + a];
+          z += double{part.points[3 * v + 2]} / 3.0;
+        }
+        got.insert(k);
+        QVERIFY(z <= lod.bandTop(static_cast<int>(b)) + 1e-6);
+        QVERIFY(z >= lod.bandBottom(static_cast<int>(b)) - 1e-6);
+      }
+    }
+    QVERIFY(got == want);  // the scene offset is zero here
   }
 
   void showsTheShaft() {

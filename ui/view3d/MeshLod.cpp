@@ -69,16 +69,36 @@ MeshPart compactBand(std::span<const Triangle> triangles, std::span<const std::u
                      bool with_disp, Vertex vertex) {
   MeshPart part;
   part.triangles.reserve(3 * band.size());
-  std::unordered_map<std::uint32_t, std::int32_t> local;
-  local.reserve(band.size());
   std::vector<std::uint32_t> touched;
   touched.reserve(band.size());
+  // A band's vertices mostly come from a few runs of the mesh's blocks: a dense table over
+  // their index range when it is not much larger than the band, else a hash map.
+  std::uint32_t lo = std::numeric_limits<std::uint32_t>::max(), hi = 0;
   for (const std::uint32_t t : band)
     for (const std::uint32_t v : triangles[t]) {
-      const auto [it, added] = local.try_emplace(v, static_cast<std::int32_t>(touched.size()));
-      if (added) touched.push_back(v);
-      part.triangles.push_back(it->second);
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
     }
+  auto number = [&](auto&& slot_of) {
+    for (const std::uint32_t t : band)
+      for (const std::uint32_t v : triangles[t]) {
+        std::int32_t& slot = slot_of(v);
+        if (slot < 0) {
+          slot = static_cast<std::int32_t>(touched.size());
+          touched.push_back(v);
+        }
+        part.triangles.push_back(slot);
+      }
+  };
+  if (!band.empty() && std::size_t{hi - lo} < 8 * band.size()) {
+    std::vector<std::int32_t> local(std::size_t{hi - lo} + 1, -1);
+    number([&](std::uint32_t v) -> std::int32_t& { return local[v - lo]; });
+  } else {
+    std::unordered_map<std::uint32_t, std::int32_t> local;
+    local.reserve(band.size());
+    number(
+        [&](std::uint32_t v) -> std::int32_t& { return local.try_emplace(v, -1).first->second; });
+  }
   part.points.resize(3 * touched.size());
   part.normals.resize(3 * touched.size());
   if (with_disp) part.displacement_mm.resize(touched.size());
@@ -250,17 +270,17 @@ int MeshLod::bandAt(double z) const {
 }
 
 std::size_t MeshLod::fineTriangleCount(std::size_t band) const {
-  return fine_start_[band + 1] - fine_start_[band];
+  return m_fine_start[band + 1] - m_fine_start[band];
 }
 
 MeshPart MeshLod::fineBand(std::size_t band) const {
-  const std::span<const std::uint32_t> tris(fine_order_.data() + fine_start_[band],
+  const std::span<const std::uint32_t> tris(m_fine_order.data() + m_fine_start[band],
                                             fineTriangleCount(band));
-  const TriangleMesh& m = *mesh_;
-  const float* disp = has_displacement ? displacement_->data() : nullptr;
-  return compactBand(m.triangles, tris, has_displacement,
+  const TriangleMesh& m = *m_mesh;
+  const float* disp = m_displacement != nullptr ? m_displacement->data() : nullptr;
+  return compactBand(m.triangles, tris, disp != nullptr,
                      [&](std::uint32_t v, Eigen::Vector3f* p, Eigen::Vector3f* n, float* d) {
-                       *p = m.vertices[v] + shift_;
+                       *p = m.vertices[v] + m_mesh_to_scene;
                        *n = m.normals[v];
                        if (disp != nullptr) *d = disp[v] * 1000.0f;
                      });
@@ -280,7 +300,7 @@ MeshLod buildMeshLod(std::shared_ptr<const TriangleMesh> mesh_ptr,
   MeshLod lod;
   lod.band_height_m = config.band_height_m;
   lod.has_displacement = displacement_m != nullptr;
-  lod.fine_start_.assign(1, 0);
+  lod.m_fine_start.assign(1, 0);
   if (mesh.empty()) {
     lod.has_displacement = false;
     return lod;
@@ -288,9 +308,9 @@ MeshLod buildMeshLod(std::shared_ptr<const TriangleMesh> mesh_ptr,
 
   // Scene frame: the vertices are relative to the mesh origin; the scene is relative to the
   // configured offset. The difference is small (both near the shaft), so float keeps precision.
-  lod.shift_ = (mesh.origin - config.scene_offset).cast<float>();
+  lod.m_mesh_to_scene = (mesh.origin - config.scene_offset).cast<float>();
   for (const Eigen::Vector3f& v : mesh.vertices)
-    lod.bounds.extend((v + lod.shift_).cast<double>());
+    lod.bounds.extend((v + lod.m_mesh_to_scene).cast<double>());
 
   // Bands on multiples of the band height, so their borders sit at round depths.
   const double h = config.band_height_m;
@@ -302,14 +322,14 @@ MeshLod buildMeshLod(std::shared_ptr<const TriangleMesh> mesh_ptr,
   // when it is first shown (fineBand). A kilometre of shaft at 2 cm has some 100 million
   // triangles, and a copy of them all would double what the view holds.
   const std::span<const Triangle> tris(mesh.triangles);
-  const Eigen::Vector3f shift = lod.shift_;
+  const Eigen::Vector3f shift = lod.m_mesh_to_scene;
   BandOrder fine = sortIntoBands(
       tris, [&](std::uint32_t v) -> Eigen::Vector3f { return mesh.vertices[v] + shift; }, lod.z_top,
       h, bands);
-  lod.fine_order_ = std::move(fine.order);
-  lod.fine_start_ = std::move(fine.start);
-  lod.mesh_ = std::move(mesh_ptr);
-  lod.displacement_ = std::move(displacement_m);
+  lod.m_fine_order = std::move(fine.order);
+  lod.m_fine_start = std::move(fine.start);
+  lod.m_mesh = std::move(mesh_ptr);
+  lod.m_displacement = std::move(displacement_m);
   lod.fine_triangles = mesh.triangles.size();
 
   lod.coarse.resize(static_cast<std::size_t>(bands));
@@ -319,7 +339,7 @@ MeshLod buildMeshLod(std::shared_ptr<const TriangleMesh> mesh_ptr,
                       [&](std::size_t b) { lod.coarse[b] = lod.fineBand(b); });
     lod.coarse_triangles = lod.fine_triangles;
   } else {
-    const float* disp = lod.has_displacement ? lod.displacement_->data() : nullptr;
+    const float* disp = lod.m_displacement != nullptr ? lod.m_displacement->data() : nullptr;
     // About 2.6 triangles per cell of the wall's area (two per clustered vertex, and a tilted
     // wall crosses more cells than its area says), measured on the simulated shafts.
     const double area = surfaceArea(mesh);

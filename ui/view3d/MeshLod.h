@@ -88,11 +88,12 @@ struct MeshLod {
  private:
   friend MeshLod buildMeshLod(std::shared_ptr<const TriangleMesh>,
                               std::shared_ptr<const std::vector<float>>, const MeshLodConfig&);
-  std::shared_ptr<const TriangleMesh> mesh_;
-  std::shared_ptr<const std::vector<float>> displacement_;  // null without displacement
-  Eigen::Vector3f shift_ = Eigen::Vector3f::Zero();         // mesh frame to scene frame
-  std::vector<std::uint32_t> fine_order_;  // the mesh's triangles by band (counting sort)
-  std::vector<std::size_t> fine_start_;    // band b's are fine_order_[fine_start_[b] ..]
+  std::shared_ptr<const TriangleMesh> m_mesh;
+  std::shared_ptr<const std::vector<float>> m_displacement;  // null without displacement
+  // Added to a mesh vertex (relative to the mesh origin) to place it in the scene frame.
+  Eigen::Vector3f m_mesh_to_scene = Eigen::Vector3f::Zero();
+  std::vector<std::uint32_t> m_fine_order;  // the mesh's triangles by band (counting sort)
+  std::vector<std::size_t> m_fine_start;    // band b's are m_fine_order[m_fine_start[b] ..]
 };
 
 // `displacement_m` is null, empty or holds one value per mesh vertex (metres, NaN unknown).
