@@ -189,6 +189,14 @@ double DisplacementGrid::comparedFraction() const {
 DisplacementGrid sampleDisplacement(const TsdVolume& reference, const TsdVolume& current,
                                     const ShaftAxis& axis, const DevelopedViewConfig& config,
                                     Progress& progress) {
+  return sampleDisplacement(reference, SurfacePointStretches(current), axis, config, progress);
+}
+
+DisplacementGrid sampleDisplacement(const TsdVolume& reference,
+                                    const SurfacePointStretches& current_wall,
+                                    const ShaftAxis& axis, const DevelopedViewConfig& config,
+                                    Progress& progress) {
+  const TsdVolume& current = current_wall.volume();
   config.validate();
   if (reference.blockCount() == 0)
     throw std::invalid_argument("developed view: the reference volume is empty");
@@ -205,7 +213,7 @@ DisplacementGrid sampleDisplacement(const TsdVolume& reference, const TsdVolume&
   // The current's wall points, a stretch of whole rows at a time (a long shaft has tens of
   // millions): each cell gets all of its points within one stretch, in extractSurfacePoints'
   // order, so the cells come out as from all points at once.
-  const SurfacePointStretches stretches(current);
+  const SurfacePointStretches& stretches = current_wall;
   const Eigen::Vector3f cur_to_ref = (current.origin() - reference.origin()).cast<float>();
   const auto max_follow = static_cast<float>(config.max_follow_m);
   const auto band = static_cast<float>(kInnermostBand_m);
@@ -273,9 +281,14 @@ DisplacementGrid sampleDisplacement(const TsdVolume& reference, const TsdVolume&
   // than extracting its zero crossings, and a cell only needs one.
   std::vector<std::uint8_t> ref_seen(cells, 0);
   const auto voxel_size = static_cast<double>(reference.voxelSize());
+  const double block_m = kBlockSide * voxel_size;
   tbb::parallel_for(std::size_t{0}, reference.blockCount(), [&](std::size_t slot) {
-    const VoxelBlock& block = reference.block(static_cast<std::uint32_t>(slot));
     const BlockIndex b = reference.blockIndex(slot);
+    // A block wholly above or below the rows has no voxel in them (a report's window is a few
+    // metres of a long shaft).
+    const double block_z = reference.origin().z() + block_m * b.z;
+    if (block_z - voxel_size > g.z_top || block_z + block_m + voxel_size < g.zBottom()) return;
+    const VoxelBlock& block = reference.block(static_cast<std::uint32_t>(slot));
     for (int k = 0; k < kBlockVoxels; ++k) {
       const Voxel& v = block[static_cast<std::size_t>(k)];
       if (v.weight < config.min_weight || std::abs(v.tsd_q) > kNearSurfaceQ) continue;

@@ -22,6 +22,7 @@
 
 #include "core/change/Changes.h"
 #include "core/change/ShaftAxis.h"
+#include "core/tsd/Mesh.h"
 #include "core/tsd/TsdVolume.h"
 #include "core/util/Progress.h"
 
@@ -108,6 +109,12 @@ struct DevelopedViewLayout {
 // Throws std::invalid_argument when a volume is empty, the voxel sizes differ, the axis is empty
 // or the configuration is bad; Cancelled when cancelled.
 DisplacementGrid sampleDisplacement(const TsdVolume& reference, const TsdVolume& current,
+                                    const ShaftAxis& axis, const DevelopedViewConfig& config = {},
+                                    Progress& progress = NullProgress::instance());
+// The same, reading the current's wall from `current_wall` (SurfacePointStretches of the current
+// volume), which several windows of one shaft can share.
+DisplacementGrid sampleDisplacement(const TsdVolume& reference,
+                                    const SurfacePointStretches& current_wall,
                                     const ShaftAxis& axis, const DevelopedViewConfig& config = {},
                                     Progress& progress = NullProgress::instance());
 

@@ -132,6 +132,7 @@ std::vector<ChangePatch> sampleChangePatches(const ReportData& data, const std::
   const TsdVolume reference = loadVolume(data.reference_volume, progress).volume;
   const TsdVolume current = loadVolume(data.current_volume, progress).volume;
   const ShaftAxis axis = estimateShaftAxis(reference, {}, progress);
+  const SurfacePointStretches current_wall(current);  // once for every change's window
   for (std::size_t i = 0; i < ids.size(); ++i) {
     progress.checkCancel();
     progress.update("report: sampling the wall around the changes",
@@ -150,7 +151,7 @@ std::vector<ChangePatch> sampleChangePatches(const ReportData& data, const std::
     config.z_min = p.view_z_min - extra_m;
     config.z_max = p.view_z_max + extra_m;
     try {
-      p.grid = sampleDisplacement(reference, current, axis, config);
+      p.grid = sampleDisplacement(reference, current_wall, axis, config);
     } catch (const std::invalid_argument&) {
       continue;  // a change at the very end of a volume: no wall to show there
     }

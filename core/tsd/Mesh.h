@@ -91,6 +91,7 @@ class SurfacePointStretches {
   SurfacePointStretches(const SurfacePointStretches&) = delete;
   SurfacePointStretches& operator=(const SurfacePointStretches&) = delete;
 
+  const TsdVolume& volume() const { return volume_; }
   // World z bounds of every point the blocks can hold; +inf and -inf for an empty volume.
   double zMin() const;
   double zMax() const;

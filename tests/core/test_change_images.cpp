@@ -308,6 +308,19 @@ TEST(DevelopedView, ReadInStretchesIsTheSameAsAtOnce) {
   }
   EXPECT_EQ(differ, 0u);
   EXPECT_EQ(a.filled, b.filled);
+  // A window read from stretches shared between calls (as the report does) is the same too.
+  DevelopedViewConfig window;
+  window.z_min = -5.5;
+  window.z_max = -3.5;
+  const SurfacePointStretches wall(s.current);
+  const DisplacementGrid own = sampleDisplacement(s.reference, s.current, s.axis, window);
+  const DisplacementGrid shared = sampleDisplacement(s.reference, wall, s.axis, window);
+  ASSERT_EQ(own.displacement_m.size(), shared.displacement_m.size());
+  EXPECT_GT(own.comparedFraction(), 0.6);
+  EXPECT_EQ(std::memcmp(own.displacement_m.data(), shared.displacement_m.data(),
+                        own.displacement_m.size() * sizeof(float)),
+            0);
+  EXPECT_TRUE(own.coverage == shared.coverage);
   DevelopedViewConfig none;
   none.stretch_blocks = 0;
   expectInvalidArgument([&] { sampleDisplacement(s.reference, s.current, s.axis, none); },
