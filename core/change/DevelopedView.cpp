@@ -213,7 +213,6 @@ DisplacementGrid sampleDisplacement(const TsdVolume& reference,
   // The current's wall points, a stretch of whole rows at a time (a long shaft has tens of
   // millions): each cell gets all of its points within one stretch, in extractSurfacePoints'
   // order, so the cells come out as from all points at once.
-  const SurfacePointStretches& stretches = current_wall;
   const Eigen::Vector3f cur_to_ref = (current.origin() - reference.origin()).cast<float>();
   const auto max_follow = static_cast<float>(config.max_follow_m);
   const auto band = static_cast<float>(kInnermostBand_m);
@@ -226,10 +225,10 @@ DisplacementGrid sampleDisplacement(const TsdVolume& reference,
   // From the bottom row up, each stretch as many whole rows as about stretch_blocks hold.
   for (int row1 = g.height; row1 > 0;) {
     const double fit = std::floor(
-        stretches.heightAbove(g.z_top - row1 * g.row_m, config.stretch_blocks) / g.row_m);
+        current_wall.heightAbove(g.z_top - row1 * g.row_m, config.stretch_blocks) / g.row_m);
     const int row0 = row1 - static_cast<int>(std::clamp(fit, 1.0, static_cast<double>(row1)));
-    const SurfacePoints cur = stretches.extract(g.z_top - row1 * g.row_m - margin,
-                                                g.z_top - row0 * g.row_m + margin, progress);
+    const SurfacePoints cur = current_wall.extract(g.z_top - row1 * g.row_m - margin,
+                                                   g.z_top - row0 * g.row_m + margin, progress);
     const auto first_cell = static_cast<std::uint32_t>(g.index(0, row0));
     const auto end_cell = static_cast<std::uint32_t>(g.index(0, row1));
     const std::size_t n = cur.points.size();

@@ -171,10 +171,10 @@ SurfacePoints SurfacePointStretches::extract(double z_lo_world, double z_hi_worl
   if (ix.slots.empty() || z_hi_world < z_lo_world) return out;
   // A block of layer L holds crossings with z from 8 L to 8 L + 8 voxels (its +z edges reach
   // into the next layer); one layer more on each side keeps rounding out of the question.
-  const double layer_m = kBlockSide * static_cast<double>(volume_.voxelSize());
   const auto layers = static_cast<long long>(ix.first.size() - 1);
+  // Unlike layerAt, not clamped to the layers held: a range beyond them must come out empty.
   auto layerOf = [&](double z_world) {
-    const double l = std::floor((z_world - volume_.origin().z()) / layer_m) - ix.layer_lo;
+    const double l = std::floor((z_world - volume_.origin().z()) / layerM()) - ix.layer_lo;
     return static_cast<long long>(std::clamp(l, -2.0, static_cast<double>(layers) + 1));
   };
   const long long l_lo = std::max(0LL, layerOf(z_lo_world) - 1);
