@@ -327,6 +327,25 @@ struct Marcher {
     }
   }
 
+  // A cell of the walk that may hold a block: true with the crossing when one ends in it. Kept
+  // out of line, so that the walk through empty cells keeps its state in registers.
+  [[gnu::noinline]] bool visitCell(std::size_t index, const Eigen::Vector3i& cell, float t_in,
+                                   float t_out, float t_end, Samples& s, Crossing* c) const {
+    bool passed;
+    const std::uint32_t slot = grid.crossingSlot(index, cell, &passed);
+    if (slot == TsdVolume::kNoSlot) {
+      if (passed) {
+        s.stale = true;
+      } else {
+        s.have_prev = s.stale = false;
+      }
+      return false;
+    }
+    if (s.stale) previousSample(t_in, s);
+    return marchBlock(volume.block(slot), firstVoxel(grid.absolute(cell)), t_in, t_out, t_end, s,
+                      c);
+  }
+
   // t in [t0, t1] along o + t d (d a unit vector, volume frame); the ray parameter and the
   // gradient there, or NaN.
   float march(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float t0, float t1,
@@ -381,23 +400,10 @@ struct Marcher {
     for (;;) {
       const float t_next = std::min(tmx, std::min(tmy, tmz));
       if (grid.mayHold(static_cast<std::size_t>(index))) {
-        const Eigen::Vector3i cell(cx, cy, cz);
-        bool passed;
-        const std::uint32_t slot =
-            grid.crossingSlot(static_cast<std::size_t>(index), cell, &passed);
         Crossing c;
-        if (slot == TsdVolume::kNoSlot) {
-          if (passed) {
-            s.stale = true;
-          } else {
-            s.have_prev = s.stale = false;
-          }
-        } else {
-          if (s.stale) previousSample(t_in, s);
-          if (marchBlock(volume.block(slot), firstVoxel(grid.absolute(cell)), t_in, t_next, tb, s,
-                         &c))
-            return refine(o, d, c, sampler, gradient);
-        }
+        if (visitCell(static_cast<std::size_t>(index), Eigen::Vector3i(cx, cy, cz), t_in, t_next,
+                      tb, s, &c))
+          return refine(o, d, c, sampler, gradient);
       } else {
         s.have_prev = s.stale = false;
       }
