@@ -662,15 +662,51 @@ std::string describeExcessLimit(const DetectionLimit& l) {
   return line;
 }
 
+std::string describeMinWeight(const DetectionLimit& l) {
+  if (l.min_weight_used <= 0) return {};
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "voxels compared where each campaign saw them %d or more times (three quarters "
+                "of the walls were seen %d or more times by the reference, %d or more by the "
+                "current)",
+                l.min_weight_used, l.reference_wall_weight, l.current_wall_weight);
+  return line;
+}
+
 ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current,
                         const ChangeConfig& config, Progress& progress) {
   return detectChanges(reference, current, nullptr, config, progress);
 }
 
+// How often a volume saw its walls: the weight that three quarters of its observed voxels within a
+// third of the truncation of a surface reach (the lower quartile), from every eighth block by a
+// hash of its index, so that the answer does not depend on the order the blocks were made in.
+int wallWeightQuartile(const TsdVolume& volume) {
+  const std::span<const BlockIndex> keys = volume.blockIndices();
+  const bool sampled = keys.size() >= 8 * 1024;
+  std::vector<std::size_t> histogram(65536, 0);
+  std::size_t total = 0;
+  const auto wall_q = static_cast<int>(kWallTsd * Voxel::kScale);
+  for (std::size_t slot = 0; slot < keys.size(); ++slot) {
+    if (sampled && (packBlockIndex(keys[slot]) * 0x9e3779b97f4a7c15ull) >> 61 != 0) continue;
+    for (const Voxel& v : volume.block(static_cast<std::uint32_t>(slot)))
+      if (v.weight != 0 && std::abs(static_cast<int>(v.tsd_q)) < wall_q) {
+        ++histogram[v.weight];
+        ++total;
+      }
+  }
+  std::size_t seen = 0;
+  for (std::size_t w = 1; w < histogram.size(); ++w) {
+    seen += histogram[w];
+    if (4 * seen > total) return static_cast<int>(w);
+  }
+  return 0;
+}
+
 ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current, const ShaftAxis* axis,
-                        const ChangeConfig& config, Progress& progress) {
+                        const ChangeConfig& config_in, Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
-  config.validate();
+  config_in.validate();
   if (std::abs(reference.config().voxel_size_m - current.config().voxel_size_m) >
       1e-9 * reference.config().voxel_size_m)
     throw std::invalid_argument("the volumes have different voxel sizes (" +
@@ -685,11 +721,21 @@ ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current, co
   if (reference.blockCount() == 0) throw std::invalid_argument("the reference volume is empty");
   if (current.blockCount() == 0) throw std::invalid_argument("the current volume is empty");
 
+  // The minimum weight, lowered to what the sparser volume's walls reach (ChangeConfig).
+  const int reference_wall_weight = wallWeightQuartile(reference);
+  const int current_wall_weight = wallWeightQuartile(current);
+  ChangeConfig config = config_in;
+  config.min_weight = std::clamp(std::min(reference_wall_weight, current_wall_weight), 1,
+                                 config_in.min_weight);
+
   const double voxel = reference.config().voxel_size_m;
   const Eigen::Vector3d shift = (current.origin() - reference.origin()) / voxel;
   const Eigen::Vector3i offset = shift.array().round().cast<int>();
 
   ChangeSet set;
+  set.limit.min_weight_used = config.min_weight;
+  set.limit.reference_wall_weight = reference_wall_weight;
+  set.limit.current_wall_weight = current_wall_weight;
   // The detection limit (METHOD.md): LoD95 = 1.96 (sigma + registration).
   progress.update("measuring surface noise", 0);
   DetectionLimit& limit = set.limit;

@@ -56,7 +56,11 @@ struct ChangeConfig {
   // ... and only where both together saw it at least this fraction as often as the shaft's walls
   // typically are (in 1/n_ref + 1/n_cur).
   double min_typical_weight = 0.5;
-  int min_weight = 4;  // voxels seen fewer times do not count as observed
+  // Voxels seen fewer times do not count as observed. The limit used is never above the weight
+  // that three quarters of a volume's wall voxels reach, so that most of the wall each campaign
+  // saw is compared: a campaign fused from one world cloud, or by the cylindrical model, sees
+  // each voxel once or twice (DetectionLimit::min_weight_used).
+  int min_weight = 4;
 
   // Throws std::invalid_argument naming the bad parameter.
   void validate() const;
@@ -77,5 +81,9 @@ ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current, co
 // without a newline: what a change had to reach, from how many clusters, and how many it turned
 // away.
 std::string describeExcessLimit(const DetectionLimit& limit);
+// The same for the minimum weight used, e.g. "voxels compared where each campaign saw them 4 or
+// more times (three quarters of the walls were seen 7 or more times by the reference, 7 or more
+// by the current)"; empty for a file that does not say.
+std::string describeMinWeight(const DetectionLimit& limit);
 
 }  // namespace sw

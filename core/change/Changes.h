@@ -86,6 +86,11 @@ struct DetectionLimit {
   double excess_scale_m3 = 0;       // the scale of its exponential tail (0: not fitted)
   double min_excess_volume_m3 = 0;  // the limit a change must reach (0: none)
   std::size_t below_excess = 0;     // clusters above the splinter area that it turned away
+  // The minimum weight used (ChangeConfig::min_weight, lowered to what three quarters of the
+  // sparser volume's wall voxels reach where that is less), and those weights per volume.
+  // Optional in changes.json; 0 when absent.
+  int min_weight_used = 0;
+  int reference_wall_weight = 0, current_wall_weight = 0;
 };
 
 struct CoverageSummary {

@@ -243,6 +243,14 @@ class ChangesReader {
       d.excess_scale_m3 = nonNegative(j, "excess_scale_m3", prefix);
     if (j.contains("min_excess_volume_m3"))
       d.min_excess_volume_m3 = nonNegative(j, "min_excess_volume_m3", prefix);
+    // Optional (written since 2026-12-24): the minimum weight used and the wall weights.
+    auto weight = [&](const char* key) {
+      return static_cast<int>(integer(r_.member(j, key, prefix + key), prefix + key, 0, 65535));
+    };
+    if (j.contains("min_weight_used")) d.min_weight_used = weight("min_weight_used");
+    if (j.contains("reference_wall_weight"))
+      d.reference_wall_weight = weight("reference_wall_weight");
+    if (j.contains("current_wall_weight")) d.current_wall_weight = weight("current_wall_weight");
     if (j.contains("below_excess")) d.below_excess = count("below_excess");
     return d;
   }
@@ -337,7 +345,10 @@ json changesToJson(const ChangeSet& set, const ChangeConfig& config,
                 {"clusters", l.clusters},
                 {"excess_scale_m3", l.excess_scale_m3},
                 {"min_excess_volume_m3", l.min_excess_volume_m3},
-                {"below_excess", l.below_excess}}},
+                {"below_excess", l.below_excess},
+                {"min_weight_used", l.min_weight_used},
+                {"reference_wall_weight", l.reference_wall_weight},
+                {"current_wall_weight", l.current_wall_weight}}},
               {"coverage",
                {{"compared_m2", cov.compared_m2},
                 {"reference_only_m2", cov.reference_only_m2},

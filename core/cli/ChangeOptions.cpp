@@ -39,6 +39,7 @@ void printChangeSummary(std::FILE* to, const ChangeSet& set) {
   std::fprintf(to, "  seen by one campaign only: %.0f m2 reference, %.0f m2 current (%zu areas)\n",
                set.coverage.reference_only_m2, set.coverage.current_only_m2, set.uncovered.size());
   std::fprintf(to, "  seen by both too few times to compare: %.0f m2\n", set.coverage.sparse_m2);
+  if (const std::string w = describeMinWeight(l); !w.empty()) std::fprintf(to, "  %s\n", w.c_str());
   std::fprintf(to, "  %s\n", describeExcessLimit(l).c_str());
   std::fprintf(to, "  %zu change%s\n", set.changes.size(), set.changes.size() == 1 ? "" : "s");
   for (const DetectedChange& c : set.changes)

@@ -198,6 +198,7 @@ std::string summaryText(const ChangeSet& set, const AlignmentSummary* alignment,
                 set.coverage.reference_only_m2, set.coverage.current_only_m2,
                 set.coverage.sparse_m2);
   out += line;
+  if (const std::string w = describeMinWeight(l); !w.empty()) out += w + "\n";
   out += describeExcessLimit(l) + "\n\n";
   std::snprintf(line, sizeof line, "%zu change%s found\n", set.changes.size(),
                 set.changes.size() == 1 ? "" : "s");

@@ -3,6 +3,7 @@
 // add the alignment).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -210,6 +211,42 @@ TEST(ChangeDetection, SparseScansFindABlockWhereTheReferenceSawFreeSpaceFewTimes
   const DetectedChange& c = scene.changes.changes.front();
   EXPECT_GT(c.voxels, 120u);
   EXPECT_GT(c.mean_displacement_m, 0.1);
+}
+
+// Volumes that saw each wall voxel once or twice: the cylindrical model fuses a campaign as the
+// slices of a profiler (one world cloud imported with `import-cloud` is the same). A fixed
+// minimum of 4 sightings left nothing to compare (0 m^2, no change found, on 2026-12-24); the
+// minimum now follows the weight three quarters of the volumes' walls reach, and the demo's two
+// large changes are found without a false one.
+TEST(ChangeDetection, VolumesThatSawTheirWallsOnceOrTwiceAreCompared) {
+  const sim::SimConfig config = sim::presetConfig("demo", 1);
+  FuseConfig fuse;
+  fuse.projection = PointsProjection::Cylindrical;
+  const test::ComparedScene scene =
+      test::simulateAndCompare(config, "demo, cylindrical model", ChangeConfig{}, fuse);
+  const DetectionLimit& limit = scene.changes.limit;
+  EXPECT_LE(limit.reference_wall_weight, 2);
+  EXPECT_LE(limit.current_wall_weight, 2);
+  EXPECT_EQ(limit.min_weight_used,
+            std::min(limit.reference_wall_weight, limit.current_wall_weight));
+  EXPECT_GT(scene.changes.coverage.compared_m2, 150.0);
+  const test::ScoreReport score =
+      test::scoreChanges(scene.changes.changes, scene.truth.changes, test::issueFilter());
+  SCOPED_TRACE(test::describe(score));
+  EXPECT_EQ(score.fp, 0u);
+  EXPECT_GE(score.tp, 2u);  // the 1 m bulge of 150 mm and the spall of 80 mm
+}
+
+// Three quarters of the scanner presets' walls were seen 7 to 11 times or more, and of the
+// Tiff3D demo's 4 times: the minimum stays at 4 there.
+TEST(ChangeDetection, TheMinimumWeightStaysWhereTheWallsWereSeenOftenEnough) {
+  sim::SimConfig config = sim::presetConfig("demo", 2);
+  config.changes.clear();
+  config.shaft_length_m = 8;
+  const test::ComparedScene scene = test::simulateAndCompare(config, "demo, 8 m, no change");
+  EXPECT_GT(scene.changes.limit.reference_wall_weight, ChangeConfig{}.min_weight);
+  EXPECT_GT(scene.changes.limit.current_wall_weight, ChangeConfig{}.min_weight);
+  EXPECT_EQ(scene.changes.limit.min_weight_used, ChangeConfig{}.min_weight);
 }
 
 // The 8-camera rig of the Tiff3D format, on the demo shaft around its 4 cm bulge below a bunton

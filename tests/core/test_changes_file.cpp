@@ -225,10 +225,12 @@ TEST(ChangesFile, WritesTheKeysDesignMdFixes) {
   EXPECT_EQ(c.at("axes").size(), 3u);
   EXPECT_EQ(c.at("axes").at(1).at(0).get<double>(), -std::sin(0.3));  // rows are the axes
   EXPECT_EQ(doc.at("z_range"), json::array({-121.87654321, -0.1 - 0.2}));
-  // Nine keys of the contract and the optional lateral_shift_max_m and false-alarm limit.
-  EXPECT_EQ(doc.at("detection_limit").size(), 14u);
-  for (const char* key : {"lateral_shift_max_m", "clusters", "excess_scale_m3",
-                          "min_excess_volume_m3", "below_excess"})
+  // Nine keys of the contract and the optional lateral_shift_max_m, false-alarm limit and
+  // minimum weight.
+  EXPECT_EQ(doc.at("detection_limit").size(), 17u);
+  for (const char* key :
+       {"lateral_shift_max_m", "clusters", "excess_scale_m3", "min_excess_volume_m3",
+        "below_excess", "min_weight_used", "reference_wall_weight", "current_wall_weight"})
     EXPECT_TRUE(doc.at("detection_limit").contains(key)) << key;
   EXPECT_TRUE(c.contains("excess_volume_m3"));
   EXPECT_EQ(doc.at("not_covered").at(0).at("seen_by"), "current");

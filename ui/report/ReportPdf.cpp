@@ -563,7 +563,7 @@ class Writer {
          ParameterLabel::Voxels, nullptr},
         {"closing_px", QT_TRANSLATE_NOOP("sw::ui::ReportPdf", "Closing radius"),
          ParameterLabel::Voxels, nullptr},
-        {"min_weight", QT_TRANSLATE_NOOP("sw::ui::ReportPdf", "Fewest observations"),
+        {"min_weight", QT_TRANSLATE_NOOP("sw::ui::ReportPdf", "Fewest observations, at most"),
          ParameterLabel::Plain, nullptr},
         {"min_weight_ratio", QT_TRANSLATE_NOOP("sw::ui::ReportPdf", "Weight ratio"),
          ParameterLabel::PlainOrOff, nullptr},
@@ -846,6 +846,16 @@ class Writer {
                            "tail of %2 clusters; %3 turned away")
                  .arg(num(l.min_excess_volume_m3 * 1e3, 2), count(l.clusters),
                       count(l.below_excess)),
+             {}});
+      if (l.min_weight_used > 0)
+        rows.push_back(
+            {ReportPdf::tr("Sightings"),
+             ReportPdf::tr("voxels compared where each survey saw them %1 or more times "
+                           "(three quarters of the walls were seen %2 or more times by the "
+                           "reference, %3 or more by the current)")
+                 .arg(l.min_weight_used)
+                 .arg(l.reference_wall_weight)
+                 .arg(l.current_wall_weight),
              {}});
       if (m_d.changes.has_coverage) {
         const CoverageSummary& cov = m_d.changes.set.coverage;
