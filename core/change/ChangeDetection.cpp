@@ -678,6 +678,8 @@ ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current,
   return detectChanges(reference, current, nullptr, config, progress);
 }
 
+namespace {
+
 // How often a volume saw its walls: the weight that three quarters of its observed voxels within a
 // third of the truncation of a surface reach (the lower quartile), from every eighth block by a
 // hash of its index, so that the answer does not depend on the order the blocks were made in.
@@ -703,6 +705,8 @@ int wallWeightQuartile(const TsdVolume& volume) {
   return 0;
 }
 
+}  // namespace
+
 ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current, const ShaftAxis* axis,
                         const ChangeConfig& config_in, Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
@@ -725,8 +729,8 @@ ChangeSet detectChanges(const TsdVolume& reference, const TsdVolume& current, co
   const int reference_wall_weight = wallWeightQuartile(reference);
   const int current_wall_weight = wallWeightQuartile(current);
   ChangeConfig config = config_in;
-  config.min_weight = std::clamp(std::min(reference_wall_weight, current_wall_weight), 1,
-                                 config_in.min_weight);
+  config.min_weight =
+      std::clamp(std::min(reference_wall_weight, current_wall_weight), 1, config_in.min_weight);
 
   const double voxel = reference.config().voxel_size_m;
   const Eigen::Vector3d shift = (current.origin() - reference.origin()) / voxel;

@@ -142,6 +142,13 @@ void fillHoles(DisplacementGrid& g) {
 
 }  // namespace
 
+DevelopedViewConfig developedViewConfigFor(const DetectionLimit& limit) {
+  DevelopedViewConfig config;
+  if (limit.min_weight_used > 0)
+    config.min_weight = std::min(config.min_weight, limit.min_weight_used);
+  return config;
+}
+
 void DevelopedViewConfig::validate() const {
   auto bad = [](const std::string& what) {
     throw std::invalid_argument("developed view: " + what);

@@ -51,6 +51,11 @@ struct DevelopedViewConfig {
   void validate() const;
 };
 
+// The defaults, with min_weight no higher than the change detection's (DetectionLimit::
+// min_weight_used): where each campaign saw its walls once or twice, the view shows what was
+// compared instead of skipping most of the wall. A limit that does not say (0) changes nothing.
+DevelopedViewConfig developedViewConfigFor(const DetectionLimit& limit);
+
 // Points this far (metres) behind the innermost one of a cell still count as its wall.
 inline constexpr double kInnermostBand_m = 0.03;
 

@@ -336,7 +336,8 @@ InspectionResult runInspection(const InspectionConfig& config, Progress& progres
     fs::create_directories(images);
     // The developed view of the whole wall, and per change the reference and current slices
     // and the cross-section with both outlines.
-    const DisplacementGrid grid = sampleDisplacement(*model, aligned, axis, {}, progress);
+    const DisplacementGrid grid =
+        sampleDisplacement(*model, aligned, axis, developedViewConfigFor(set.limit), progress);
     writeDevelopedViewPng(paths.developedView(), grid, set, axis);
     for (const DetectedChange& c : set.changes) {
       progress.checkCancel();

@@ -34,10 +34,13 @@ InspectionData loadInspectionData(const fs::path& dir, Progress& progress) {
     auto mesh = std::make_shared<TriangleMesh>(extractMesh(*current, progress));
     data.current_displacement_m = vertexDisplacement(*reference, *mesh, {}, progress);
     data.current_mesh = std::move(mesh);
-    if (data.axis)
-      data.developed = sampleDisplacement(*reference, *current, *data.axis, {}, progress);
   }
   if (fs::exists(paths.changes)) data.changes = loadChanges(paths.changes);
+  if (data.current && data.axis)
+    data.developed = sampleDisplacement(
+        *data.reference, *data.current, *data.axis,
+        developedViewConfigFor(data.changes ? data.changes->set.limit : DetectionLimit{}),
+        progress);
   return data;
 }
 

@@ -147,7 +147,7 @@ std::vector<ChangePatch> sampleChangePatches(const ReportData& data, const std::
     // Rows over the window and as much again above and below it, so that a picture taller than
     // the window can show more of the wall around the change.
     const double extra_m = 0.5 * (p.view_z_max - p.view_z_min);
-    DevelopedViewConfig config;
+    DevelopedViewConfig config = developedViewConfigFor(data.changes.set.limit);
     config.z_min = p.view_z_min - extra_m;
     config.z_max = p.view_z_max + extra_m;
     try {

@@ -348,6 +348,19 @@ TEST(DevelopedView, DisplacementAtTheChangesAndNoneElsewhere) {
   EXPECT_LT(quiet.max_abs, 0.015);
 }
 
+// The view skips current wall points seen fewer than min_weight times; where the change
+// detection compared voxels seen fewer times (walls seen once or twice), the view follows it.
+TEST(DevelopedView, TheMinimumWeightFollowsTheChangeDetection) {
+  const int defaults = DevelopedViewConfig{}.min_weight;
+  EXPECT_EQ(developedViewConfigFor(DetectionLimit{}).min_weight,
+            defaults);  // a file that does not say
+  DetectionLimit limit;
+  limit.min_weight_used = 1;
+  EXPECT_EQ(developedViewConfigFor(limit).min_weight, 1);
+  limit.min_weight_used = 4;
+  EXPECT_EQ(developedViewConfigFor(limit).min_weight, defaults);
+}
+
 TEST(DevelopedView, HeightCapAveragesRowsAndZRangeCrops) {
   const Scene& s = Scene::get();
   DevelopedViewConfig config;
