@@ -352,8 +352,8 @@ TEST(DevelopedView, DisplacementAtTheChangesAndNoneElsewhere) {
 // detection compared voxels seen fewer times (walls seen once or twice), the view follows it.
 TEST(DevelopedView, TheMinimumWeightFollowsTheChangeDetection) {
   const int defaults = DevelopedViewConfig{}.min_weight;
-  EXPECT_EQ(developedViewConfigFor(DetectionLimit{}).min_weight,
-            defaults);  // a file that does not say
+  // A changes.json that does not say changes nothing.
+  EXPECT_EQ(developedViewConfigFor(DetectionLimit{}).min_weight, defaults);
   DetectionLimit limit;
   limit.min_weight_used = 1;
   EXPECT_EQ(developedViewConfigFor(limit).min_weight, 1);
