@@ -44,11 +44,15 @@ for entry in "${variants[@]}"; do
   rm -rf "$dir"
   mkdir -p "$dir"
   echo "$config" >"$dir/config.json"
-  "$shaftwatch" simulate --preset "$preset" --seed "$seed" --config "$dir/config.json" --out "$dir/data" --quiet \
-    >"$dir/simulate.log" 2>&1
+  if ! "$shaftwatch" simulate --preset "$preset" --seed "$seed" --config "$dir/config.json" \
+    --out "$dir/data" --quiet >"$dir/simulate.log" 2>&1; then
+    echo "$name: simulate failed: $(tail -1 "$dir/simulate.log")" | tee -a "$out/summary.txt"
+    continue
+  fi
+  # A failed inspect is reported by the scorer (no changes.json) and the next variant runs.
   /usr/bin/time -f "%e s, %M KB" -o "$dir/time.txt" \
     "$shaftwatch" inspect --quiet "$dir/data/reference" "$dir/data/current" --out "$dir/inspect" \
-    >"$dir/inspect.log" 2>&1
+    >"$dir/inspect.log" 2>&1 || true
   "$scorer" score "$dir/inspect/changes.json" "$dir/data/truth.json" >"$dir/score.txt" 2>&1 || true
   line="$name: $(head -1 "$dir/score.txt"); $(cat "$dir/time.txt")"
   echo "$line"
