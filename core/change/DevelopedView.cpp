@@ -231,9 +231,9 @@ DisplacementGrid sampleDisplacement(const TsdVolume& reference,
                           static_cast<std::size_t>(g.height));
   // From the bottom row up, each stretch as many whole rows as about stretch_blocks hold.
   for (int row1 = g.height; row1 > 0;) {
-    const double fit = std::floor(
-        current_wall.heightAbove(g.z_top - row1 * g.row_m, config.stretch_blocks) / g.row_m);
-    const int row0 = row1 - static_cast<int>(std::clamp(fit, 1.0, static_cast<double>(row1)));
+    const int row0 = row1 - static_cast<int>(current_wall.stepsAbove(
+                                g.z_top - row1 * g.row_m, config.stretch_blocks, g.row_m,
+                                static_cast<std::size_t>(row1)));
     const SurfacePoints cur = current_wall.extract(g.z_top - row1 * g.row_m - margin,
                                                    g.z_top - row0 * g.row_m + margin, progress);
     const auto first_cell = static_cast<std::uint32_t>(g.index(0, row0));

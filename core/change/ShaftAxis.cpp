@@ -314,9 +314,8 @@ ShaftAxis estimateShaftAxis(const TsdVolume& reference, const ShaftAxisConfig& c
   ProgressCounter counter(progress, "shaft axis: wall points", bins.size());
   for (std::size_t b0 = 0; b0 < bins.size();) {
     const double lo_world = origin_z + z_lo + static_cast<double>(b0) * config.bin_m;
-    const double fit = std::floor(stretches.heightAbove(lo_world, blocks) / config.bin_m);
     const std::size_t b1 =
-        b0 + static_cast<std::size_t>(std::clamp(fit, 1.0, static_cast<double>(bins.size() - b0)));
+        b0 + stretches.stepsAbove(lo_world, blocks, config.bin_m, bins.size() - b0);
     const double lo = lo_world - margin;
     const double hi = b1 == bins.size()
                           ? origin_z + z_hi + margin

@@ -100,6 +100,10 @@ class SurfacePointStretches {
   // the collar) as where they are sparse.
   double heightAbove(double z_world, std::size_t blocks) const;
   double heightBelow(double z_world, std::size_t blocks) const;
+  // How many steps of `step_m` from world z up fit in heightAbove(z_world, blocks): at least 1,
+  // at most `at_most` (the rows or bins left), so that a stretch holds whole ones.
+  std::size_t stepsAbove(double z_world, std::size_t blocks, double step_m,
+                         std::size_t at_most) const;
   // The points of extractSurfacePoints whose world z (origin.z() + point.z(), in double) lies in
   // [z_lo, z_hi], in the same order. Runs in parallel; throws Cancelled when a cancel is
   // requested, std::invalid_argument for a NaN bound.

@@ -161,6 +161,12 @@ double SurfacePointStretches::heightBelow(double z_world, std::size_t blocks) co
   return std::max(layerM(), z_world - bottom);
 }
 
+std::size_t SurfacePointStretches::stepsAbove(double z_world, std::size_t blocks, double step_m,
+                                              std::size_t at_most) const {
+  const double fit = std::floor(heightAbove(z_world, blocks) / step_m);
+  return static_cast<std::size_t>(std::clamp(fit, 1.0, static_cast<double>(at_most)));
+}
+
 SurfacePoints SurfacePointStretches::extract(double z_lo_world, double z_hi_world,
                                              const Progress& progress) const {
   if (std::isnan(z_lo_world) || std::isnan(z_hi_world))
