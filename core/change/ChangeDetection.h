@@ -61,6 +61,10 @@ struct ChangeConfig {
   // saw is compared: a campaign fused from one world cloud, or by the cylindrical model, sees
   // each voxel once or twice (DetectionLimit::min_weight_used).
   int min_weight = 4;
+  // Check the changes against the campaigns' own points where the campaigns are at hand
+  // (`inspect`, and `diff` of two campaigns), dismissing those the points do not show
+  // (PointCheck.h).
+  bool point_check = true;
 
   // Throws std::invalid_argument naming the bad parameter.
   void validate() const;

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,9 @@ struct DetectedChange {
   double score = 0;             // 0 .. 1, how far the change stands above the detection limit
   std::size_t voxels = 0;       // changed voxels
   double z_min = 0, z_max = 0;  // world z range of the changed voxels
+  // How far the change stands out of the campaigns' own points (PointCheck.h), metres; unset
+  // where it was not checked. Optional in changes.json.
+  std::optional<double> point_standout_m;
 };
 
 // An area where one campaign saw the wall and the other saw nothing: never a change.
@@ -91,6 +95,10 @@ struct DetectionLimit {
   // Optional in changes.json; 0 when absent.
   int min_weight_used = 0;
   int reference_wall_weight = 0, current_wall_weight = 0;
+  // Whether the changes were checked against the campaigns' own points (PointCheck.h): only
+  // where the campaigns themselves were at hand, not for two volume files. Optional in
+  // changes.json; false when absent.
+  bool points_checked = false;
 };
 
 struct CoverageSummary {
@@ -107,6 +115,9 @@ struct ChangeSet {
   CoverageSummary coverage;
   std::vector<DetectedChange> changes;
   std::vector<UncoveredArea> uncovered;
+  // Changes of the volumes that the campaigns' own points do not show (PointCheck.h), numbered
+  // apart from `changes`. Optional in changes.json ("dismissed").
+  std::vector<DetectedChange> dismissed;
   double z_min = 0, z_max = 0;  // world z range compared
   double seconds = 0;
 };

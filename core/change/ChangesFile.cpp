@@ -59,6 +59,7 @@ json changeJson(const DetectedChange& c) {
             {"voxels", c.voxels},
             {"z_min", c.z_min},
             {"z_max", c.z_max}};
+  if (c.point_standout_m) j["point_standout_m"] = *c.point_standout_m;
   putBox(j, c.box);
   return j;
 }
@@ -119,6 +120,13 @@ class ChangesReader {
       if (!ids.insert(set.changes.back().id).second)
         r_.fail(path + ".id", "id " + std::to_string(set.changes.back().id) +
                                   " is used by an earlier change too");
+    }
+    // Optional (written since 2026-12-24): the changes the campaigns' points did not show.
+    if (const auto it = doc.find("dismissed"); it != doc.end() && !it->is_null()) {
+      if (!it->is_array()) r_.fail("dismissed", "must be an array");
+      set.dismissed.reserve(it->size());
+      for (std::size_t i = 0; i < it->size(); ++i)
+        set.dismissed.push_back(change((*it)[i], "dismissed[" + std::to_string(i) + "]"));
     }
     if (const auto it = doc.find("not_covered"); it != doc.end() && !it->is_null()) {
       if (!it->is_array()) r_.fail("not_covered", "must be an array");
@@ -252,6 +260,11 @@ class ChangesReader {
       d.reference_wall_weight = weight("reference_wall_weight");
     if (j.contains("current_wall_weight")) d.current_wall_weight = weight("current_wall_weight");
     if (j.contains("below_excess")) d.below_excess = count("below_excess");
+    // Optional (written since 2026-12-24): the changes were checked against the points.
+    if (const auto it = j.find("points_checked"); it != j.end()) {
+      if (!it->is_boolean()) r_.fail(prefix + "points_checked", "must be true or false");
+      d.points_checked = it->get<bool>();
+    }
     return d;
   }
 
@@ -277,6 +290,7 @@ class ChangesReader {
     if (const auto it = c.find("voxels"); it != c.end())
       d.voxels = static_cast<std::size_t>(
           integer(*it, p + "voxels", 0, std::numeric_limits<std::int64_t>::max()));
+    if (c.contains("point_standout_m")) d.point_standout_m = number(c, "point_standout_m", p);
     zPair(c, p, false, d.z_min, d.z_max);
     return d;
   }
@@ -312,7 +326,8 @@ json changeConfigJson(const ChangeConfig& c) {
           {"max_displacement_m", c.max_displacement_m},
           {"min_weight", c.min_weight},
           {"min_weight_ratio", c.min_weight_ratio},
-          {"min_typical_weight", c.min_typical_weight}};
+          {"min_typical_weight", c.min_typical_weight},
+          {"point_check", c.point_check}};
 }
 
 json changesToJson(const ChangeSet& set, const ChangeConfig& config,
@@ -323,6 +338,9 @@ json changesToJson(const ChangeSet& set, const ChangeConfig& config,
   json uncovered = json::array();
   for (const UncoveredArea& a : set.uncovered)
     uncovered.push_back(uncoveredJson(a));
+  json dismissed = json::array();
+  for (const DetectedChange& c : set.dismissed)
+    dismissed.push_back(changeJson(c));
   const DetectionLimit& l = set.limit;
   const CoverageSummary& cov = set.coverage;
   json doc = {{"format", kFormat},
@@ -348,7 +366,8 @@ json changesToJson(const ChangeSet& set, const ChangeConfig& config,
                 {"below_excess", l.below_excess},
                 {"min_weight_used", l.min_weight_used},
                 {"reference_wall_weight", l.reference_wall_weight},
-                {"current_wall_weight", l.current_wall_weight}}},
+                {"current_wall_weight", l.current_wall_weight},
+                {"points_checked", l.points_checked}}},
               {"coverage",
                {{"compared_m2", cov.compared_m2},
                 {"reference_only_m2", cov.reference_only_m2},
@@ -356,6 +375,7 @@ json changesToJson(const ChangeSet& set, const ChangeConfig& config,
                 {"sparse_m2", cov.sparse_m2}}},
               {"z_range", {set.z_min, set.z_max}},
               {"changes", std::move(changes)},
+              {"dismissed", std::move(dismissed)},
               {"not_covered", std::move(uncovered)}};
   // What is written must read back: a detector bug (a NaN, a score above 1) fails here, naming
   // the key, instead of in whichever program opens the file later.

@@ -1,5 +1,7 @@
 #include "core/cli/ChangeOptions.h"
 
+#include "core/change/PointCheck.h"
+
 namespace sw::cli {
 
 void appendChangeOptions(std::vector<OptionSpec>& options) {
@@ -15,6 +17,8 @@ void appendChangeOptions(std::vector<OptionSpec>& options) {
       {"--merge-gap", "M", "fragments closer than this form one change, metres (0.2)"});
   options.push_back(
       {"--join-gap", "M", "changes of one kind closer than this are one finding, metres (0.5)"});
+  options.push_back({"--no-point-check", "",
+                     "keep the changes of the volumes that the campaigns' own points do not show"});
 }
 
 ChangeConfig changeConfigFrom(const Args& a) {
@@ -25,6 +29,7 @@ ChangeConfig changeConfigFrom(const Args& a) {
   c.false_rate_per_100m = a.number("--false-rate", c.false_rate_per_100m, 0.0, 100.0);
   c.merge_gap_m = a.number("--merge-gap", c.merge_gap_m, 0.0, 5.0);
   c.join_gap_m = a.number("--join-gap", c.join_gap_m, 0.0, 5.0);
+  c.point_check = !a.flag("--no-point-check");
   return c;
 }
 
@@ -41,6 +46,7 @@ void printChangeSummary(std::FILE* to, const ChangeSet& set) {
   std::fprintf(to, "  seen by both too few times to compare: %.0f m2\n", set.coverage.sparse_m2);
   if (const std::string w = describeMinWeight(l); !w.empty()) std::fprintf(to, "  %s\n", w.c_str());
   std::fprintf(to, "  %s\n", describeExcessLimit(l).c_str());
+  std::fprintf(to, "  %s\n", describePointCheck(set).c_str());
   std::fprintf(to, "  %zu change%s\n", set.changes.size(), set.changes.size() == 1 ? "" : "s");
   for (const DetectedChange& c : set.changes)
     std::fprintf(to,
@@ -48,6 +54,12 @@ void printChangeSummary(std::FILE* to, const ChangeSet& set) {
                  "mean %5.1f mm  score %.2f\n",
                  c.id, toString(c.kind), c.depth_m, c.bearing_deg, c.area_m2,
                  c.max_displacement_m * 1e3, c.mean_displacement_m * 1e3, c.score);
+  for (const DetectedChange& c : set.dismissed)
+    std::fprintf(to,
+                 "  dismissed %-4s depth %7.2f m  bearing %5.1f deg  max %5.1f mm, but it stands "
+                 "out of the points by %.1f mm\n",
+                 toString(c.kind), c.depth_m, c.bearing_deg, c.max_displacement_m * 1e3,
+                 c.point_standout_m.value_or(0) * 1e3);
 }
 
 }  // namespace sw::cli

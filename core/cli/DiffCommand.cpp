@@ -11,6 +11,7 @@
 #include "core/campaign/Campaign.h"
 #include "core/change/ChangeDetection.h"
 #include "core/change/ChangesFile.h"
+#include "core/change/PointCheck.h"
 #include "core/cli/Args.h"
 #include "core/cli/ChangeOptions.h"
 #include "core/cli/Commands.h"
@@ -101,7 +102,13 @@ int runDiff(const std::vector<std::string>& args, Progress& progress) {
                          " m) differs from the reference's (" +
                          std::to_string(reference.config().voxel_size_m) +
                          " m); fuse both at one voxel size");
-  const ChangeSet set = detectChanges(reference, current, change, progress);
+  ChangeSet set = detectChanges(reference, current, change, progress);
+  // Two campaigns (already aligned) can be checked against their own points; two volume files
+  // cannot, and the summary says so.
+  if (change.point_check && !looksLikeVolumeFile(reference_path) &&
+      !looksLikeVolumeFile(current_path))
+    checkChangesAgainstPoints(set, loadCampaign(reference_path), loadCampaign(current_path),
+                              reference.config().voxel_size_m, progress);
 
   ChangesSources sources;
   sources.reference = displayName(reference_path);

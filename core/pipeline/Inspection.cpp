@@ -16,6 +16,7 @@
 #include "core/change/ChangesFile.h"
 #include "core/change/CrossSection.h"
 #include "core/change/DevelopedView.h"
+#include "core/change/PointCheck.h"
 #include "core/change/ShaftAxis.h"
 #include "core/tsd/Fusion.h"
 #include "core/tsd/Slice.h"
@@ -199,7 +200,8 @@ std::string summaryText(const ChangeSet& set, const AlignmentSummary* alignment,
                 set.coverage.sparse_m2);
   out += line;
   if (const std::string w = describeMinWeight(l); !w.empty()) out += w + "\n";
-  out += describeExcessLimit(l) + "\n\n";
+  out += describeExcessLimit(l) + "\n";
+  out += describePointCheck(set) + "\n\n";
   std::snprintf(line, sizeof line, "%zu change%s found\n", set.changes.size(),
                 set.changes.size() == 1 ? "" : "s");
   out += line;
@@ -210,6 +212,17 @@ std::string summaryText(const ChangeSet& set, const AlignmentSummary* alignment,
                   c.id, toString(c.kind), c.depth_m, c.bearing_deg, c.area_m2,
                   c.max_displacement_m * 1e3, c.mean_displacement_m * 1e3, c.score);
     out += line;
+  }
+  if (!set.dismissed.empty()) {
+    out +=
+        "\nchanges of the volumes that the campaigns' points do not show (dismissed):\n"
+        "  kind  depth (m)  bearing (deg)  area (m2)  max (mm)  stands out of the points (mm)\n";
+    for (const DetectedChange& c : set.dismissed) {
+      std::snprintf(line, sizeof line, "  %-4s  %9.2f  %13.1f  %9.3f  %8.1f  %29.1f\n",
+                    toString(c.kind), c.depth_m, c.bearing_deg, c.area_m2,
+                    c.max_displacement_m * 1e3, c.point_standout_m.value_or(0) * 1e3);
+      out += line;
+    }
   }
   if (!set.uncovered.empty()) {
     out += "\nareas seen by one campaign only (not compared):\n";
@@ -325,10 +338,13 @@ InspectionResult runInspection(const InspectionConfig& config, Progress& progres
     if (!model) model = loadVolume(reference_volume, progress).volume;
     const TsdVolume aligned = loadVolume(current_volume, progress).volume;
     const ShaftAxis axis = estimateShaftAxis(*model, {}, progress);
-    const ChangeSet set = detectChanges(*model, aligned, &axis, change, progress);
+    ChangeSet set = detectChanges(*model, aligned, &axis, change, progress);
     // The comparison's scratch is freed by now, but the heap would keep part of it resident
     // beside the developed view's (0.27 GB of deep1000's peak).
     returnFreedMemory();
+    if (change.point_check)
+      checkChangesAgainstPoints(set, reference, loadCampaign(aligned_dir),
+                                model->config().voxel_size_m, progress);
 
     // Images first, then changes.json and the summary: the files a reader looks for last.
     const fs::path& images = paths.images;

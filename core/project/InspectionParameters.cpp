@@ -156,6 +156,7 @@ void applyInspectionParameters(const json& parameters, InspectionConfig& config)
   r.integer("min_weight", c.min_weight, 1, 65535);
   r.number("min_weight_ratio", c.min_weight_ratio, 0, 1);
   r.number("min_typical_weight", c.min_typical_weight, 0, 1, true, false);
+  r.boolean("point_check", c.point_check);
 
   // The ranges of VolumeConfig::validate; the truncation and the band depend on the voxel.
   r.number("voxel_size_m", v.voxel_size_m, 1e-4, 10, false, false, " m");

@@ -137,10 +137,41 @@ TEST_F(InspectCli, DiffComparesTheInspectedVolumes) {
       runCommand(exe() + " diff --quiet " + (out() / "volumes" / "reference.swvol").string() + " " +
                  (out() / "volumes" / "current.swvol").string() + " --out " + changes.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  // The same volumes and parameters give the same changes as inspect wrote.
+  // The same volumes and parameters give the same changes as inspect wrote, but two volume
+  // files cannot be checked against the campaigns' points, and the file and the summary say so.
   nlohmann::json a = readJson(changes), b = readJson(out() / "changes.json");
+  EXPECT_TRUE(b["dismissed"].empty()) << b["dismissed"].dump(1);
+  for (nlohmann::json& c : b["changes"]) {
+    EXPECT_GE(c["point_standout_m"].get<double>(),
+              b["detection_limit"]["threshold_m"].get<double>());
+    c.erase("point_standout_m");
+  }
   EXPECT_EQ(a["changes"], b["changes"]);
+  EXPECT_TRUE(b["detection_limit"]["points_checked"].get<bool>());
+  EXPECT_FALSE(a["detection_limit"]["points_checked"].get<bool>());
   EXPECT_TRUE(contains(r.out, "detection limit"));
+  EXPECT_TRUE(contains(r.out, "not checked against the campaigns' own points")) << r.out;
+}
+
+TEST_F(InspectCli, DiffOfTwoAlignedCampaignsChecksThemAgainstTheirPoints) {
+  ASSERT_EQ(inspected_.status, 0) << inspected_.err;
+  const std::string campaigns = sim("reference").string() + " " + (out() / "aligned").string();
+  const CommandResult r =
+      runCommand(exe() + " diff --quiet " + campaigns + " --out " + path("diff-c.json").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json checked = readJson(path("diff-c.json"));
+  EXPECT_TRUE(checked["detection_limit"]["points_checked"].get<bool>());
+  EXPECT_TRUE(checked["parameters"]["point_check"].get<bool>());
+  ASSERT_GE(checked["changes"].size(), 1u);
+  EXPECT_TRUE(checked["changes"][0].contains("point_standout_m"));
+  EXPECT_TRUE(contains(r.out, "checked against the campaigns' own points")) << r.out;
+  const CommandResult off = runCommand(exe() + " diff --quiet --no-point-check " + campaigns +
+                                       " --out " + path("diff-u.json").string());
+  ASSERT_EQ(off.status, 0) << off.err;
+  const nlohmann::json unchecked = readJson(path("diff-u.json"));
+  EXPECT_FALSE(unchecked["detection_limit"]["points_checked"].get<bool>());
+  EXPECT_FALSE(unchecked["parameters"]["point_check"].get<bool>());
+  EXPECT_FALSE(unchecked["changes"][0].contains("point_standout_m"));
 }
 
 TEST_F(InspectCli, DiffRefusesVolumesOfDifferentVoxelSizes) {

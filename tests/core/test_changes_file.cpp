@@ -34,6 +34,7 @@ ChangeSet sampleSet() {
   s.limit.excess_scale_m3 = 4.7e-5 / 3;
   s.limit.min_excess_volume_m3 = 5.0e-4 / 7;
   s.limit.below_excess = 348;
+  s.limit.points_checked = true;
   s.coverage = {412.25 / 3, 1e-17, 2.0 / 3, 0.125};
   s.z_min = -121.87654321;
   s.z_max = -0.1 - 0.2;
@@ -55,6 +56,7 @@ ChangeSet sampleSet() {
   a.voxels = 4321;
   a.z_min = -20.5;
   a.z_max = -19.5;
+  a.point_standout_m = 0.1 / 7;
   DetectedChange b = a;
   b.id = 2;
   b.kind = ChangeKind::Gain;
@@ -62,8 +64,13 @@ ChangeSet sampleSet() {
   b.box.axes = Eigen::Matrix3d::Identity();
   b.score = 1;
   b.bearing_deg = 0;
-  b.depth_m = -0.5;  // above the collar
+  b.depth_m = -0.5;            // above the collar
+  b.point_standout_m.reset();  // not checked: no key
   s.changes = {a, b};
+  DetectedChange d = a;  // a change the points did not show
+  d.point_standout_m = -0.0025 / 3;
+  d.box.center.z() = -33.25;
+  s.dismissed = {d};
   UncoveredArea u;
   u.seen_by = "current";
   u.box.center = {0.5, 1.5, -60.25};
@@ -161,8 +168,13 @@ TEST(ChangesFile, RoundTripKeepsEveryFieldExactly) {
     EXPECT_EQ(b.voxels, a.voxels);
     EXPECT_EQ(b.z_min, a.z_min);
     EXPECT_EQ(b.z_max, a.z_max);
+    EXPECT_EQ(b.point_standout_m, a.point_standout_m);
   }
   EXPECT_TRUE(std::signbit(out.set.changes[1].box.center.x()));  // -0.0 stays -0.0
+  EXPECT_TRUE(out.set.limit.points_checked);
+  ASSERT_EQ(out.set.dismissed.size(), 1u);
+  expectSameBox(out.set.dismissed[0].box, in.dismissed[0].box);
+  EXPECT_EQ(out.set.dismissed[0].point_standout_m, in.dismissed[0].point_standout_m);
 
   ASSERT_EQ(out.set.uncovered.size(), 1u);
   const UncoveredArea &u = out.set.uncovered[0], &v = in.uncovered[0];
@@ -192,8 +204,9 @@ TEST(ChangesFile, RoundTripKeepsEveryFieldExactly) {
   EXPECT_EQ(p.at("min_weight").get<int>(), defaults.min_weight);
   EXPECT_EQ(p.at("min_weight_ratio").get<double>(), defaults.min_weight_ratio);
   EXPECT_EQ(p.at("min_typical_weight").get<double>(), defaults.min_typical_weight);
+  EXPECT_EQ(p.at("point_check").get<bool>(), defaults.point_check);
   EXPECT_EQ(p.at("voxel_m").get<double>(), 0.02);
-  EXPECT_EQ(p.size(), 16u);
+  EXPECT_EQ(p.size(), 17u);
 }
 
 TEST(ChangesFile, SameSetGivesSameBytesAndRewritingIsStable) {
@@ -225,14 +238,17 @@ TEST(ChangesFile, WritesTheKeysDesignMdFixes) {
   EXPECT_EQ(c.at("axes").size(), 3u);
   EXPECT_EQ(c.at("axes").at(1).at(0).get<double>(), -std::sin(0.3));  // rows are the axes
   EXPECT_EQ(doc.at("z_range"), json::array({-121.87654321, -0.1 - 0.2}));
-  // Nine keys of the contract and the optional lateral_shift_max_m, false-alarm limit and
-  // minimum weight.
-  EXPECT_EQ(doc.at("detection_limit").size(), 17u);
-  for (const char* key :
-       {"lateral_shift_max_m", "clusters", "excess_scale_m3", "min_excess_volume_m3",
-        "below_excess", "min_weight_used", "reference_wall_weight", "current_wall_weight"})
+  // Nine keys of the contract and the optional lateral_shift_max_m, false-alarm limit, minimum
+  // weight and check against the points.
+  EXPECT_EQ(doc.at("detection_limit").size(), 18u);
+  for (const char* key : {"lateral_shift_max_m", "clusters", "excess_scale_m3",
+                          "min_excess_volume_m3", "below_excess", "min_weight_used",
+                          "reference_wall_weight", "current_wall_weight", "points_checked"})
     EXPECT_TRUE(doc.at("detection_limit").contains(key)) << key;
   EXPECT_TRUE(c.contains("excess_volume_m3"));
+  EXPECT_TRUE(c.contains("point_standout_m"));
+  EXPECT_FALSE(doc.at("changes").at(1).contains("point_standout_m"));  // not checked
+  EXPECT_EQ(doc.at("dismissed").size(), 1u);
   EXPECT_EQ(doc.at("not_covered").at(0).at("seen_by"), "current");
 }
 
@@ -311,6 +327,14 @@ TEST(ChangesFile, RefusesEveryBreakOfTheContractNamingTheKey) {
       {"changes missing", [](json& d) { d.erase("changes"); }, "changes: missing key \"changes\""},
       {"changes an object", [](json& d) { d["changes"] = json::object(); },
        "changes: must be an array"},
+      {"dismissed an object", [](json& d) { d["dismissed"] = json::object(); },
+       "dismissed: must be an array"},
+      {"dismissed change without a kind", [](json& d) { d["dismissed"][0].erase("kind"); },
+       "dismissed[0].kind: missing key \"kind\""},
+      {"point stand-out a string", [](json& d) { d["changes"][0]["point_standout_m"] = "4"; },
+       "changes[0].point_standout_m: must be a number"},
+      {"points_checked a number", [](json& d) { d["detection_limit"]["points_checked"] = 1; },
+       "detection_limit.points_checked: must be true or false"},
       {"change not an object", [](json& d) { d["changes"][1] = 5; },
        "changes[1]: must be an object"},
       {"extent missing", [](json& d) { d["changes"][1].erase("extent"); },

@@ -34,6 +34,7 @@ InspectionConfig sampleConfig() {
   c.change.false_rate_per_100m = 0.25;
   c.change.opening_px = 2;
   c.change.min_weight = 6;
+  c.change.point_check = false;
   c.align.fuse.volume.voxel_size_m = 0.03;
   c.align.fuse.volume.truncation_m = 0.09;
   c.align.fuse.volume.free_space_m = 0.3;
@@ -436,7 +437,7 @@ TEST(ProjectFile, InfoDescribesAndChecksAProject) {
 TEST(InspectionParameters, RoundTripThroughInspectionConfig) {
   const InspectionConfig in = sampleConfig();
   const json p = inspectionParameters(in);
-  EXPECT_EQ(p.size(), 20u);
+  EXPECT_EQ(p.size(), 21u);
   EXPECT_EQ(p.at("projection"), "cylindrical");
   EXPECT_EQ(p.at("registration_m"), nullptr);
 
@@ -450,6 +451,7 @@ TEST(InspectionParameters, RoundTripThroughInspectionConfig) {
   EXPECT_EQ(out.change.false_rate_per_100m, 0.25);
   EXPECT_EQ(out.change.opening_px, 2);
   EXPECT_EQ(out.change.min_weight, 6);
+  EXPECT_FALSE(out.change.point_check);
   EXPECT_EQ(out.align.fuse.volume.voxel_size_m, 0.03);
   EXPECT_EQ(out.align.fuse.volume.truncation_m, 0.09);
   EXPECT_EQ(out.align.fuse.volume.free_space_m, 0.3);
@@ -506,6 +508,7 @@ TEST(InspectionParameters, BadValuesAreRefusedNamingTheKeyAndChangeNothing) {
       {{{"min_weight", 0}}, "min_weight", "integer in [1, 65535], not 0"},
       {{{"closing_px", 1e10}}, "closing_px", "must be an integer, not 10000000000.0"},
       {{{"hold_tilt", 1}}, "hold_tilt", "must be true or false, not 1"},
+      {{{"point_check", "yes"}}, "point_check", "must be true or false, not \"yes\""},
       {{{"projection", 3}}, "projection", "not number"},
       {{{"min_typical_weight", 0}}, "min_typical_weight", "must be in (0, 1]"},
   };

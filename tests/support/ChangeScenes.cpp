@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "core/campaign/Campaign.h"
+#include "core/change/PointCheck.h"
 #include "core/sim/Simulator.h"
 #include "core/tsd/VolumeFile.h"
 #include "support/TestSupport.h"
@@ -40,6 +41,10 @@ ComparedScene simulateAndCompare(
     saveVolume(std::filesystem::path(keep) / (config.preset + "-current.swvol"), aligned);
   }
   out.changes = detectChanges(reference, aligned, change);
+  // As `inspect` does: the campaigns are at hand.
+  if (change.point_check)
+    checkChangesAgainstPoints(out.changes, loadCampaign(dir / "reference"), current,
+                              reference.config().voxel_size_m);
   const DetectionLimit& l = out.changes.limit;
   std::printf(
       "%s: fused in %.1f s, compared in %.1f s; noise %.1f mm, LoD %.1f mm, threshold "
@@ -56,6 +61,12 @@ ComparedScene simulateAndCompare(
         c.bearing_deg, c.box.extent.x(), c.box.extent.y(), c.box.extent.z(),
         c.max_displacement_m * 1e3, c.mean_displacement_m * 1e3, c.area_m2,
         c.excess_volume_m3 * 1e3, c.score, c.voxels);
+  for (const DetectedChange& c : out.changes.dismissed)
+    std::printf(
+        "  dismissed %s at (%.2f %.2f %.2f) depth %.2f: max %.1f mm, %.1f mm out of the "
+        "points\n",
+        toString(c.kind), c.box.center.x(), c.box.center.y(), c.box.center.z(), c.depth_m,
+        c.max_displacement_m * 1e3, c.point_standout_m.value_or(0) * 1e3);
   for (const sim::TruthChange& t : out.truth.changes)
     std::printf("  truth %s %s at (%.2f %.2f %.2f): extent %.2f %.2f %.2f, %.1f mm\n",
                 t.kind.c_str(), t.type.c_str(), t.ref_box.center.x(), t.ref_box.center.y(),

@@ -20,7 +20,8 @@ struct ComparedScene {
 
 // Simulates `config`, fuses the reference from its own poses and the current from the poses a
 // perfect alignment gives (truth: current_T_world_sensor_in_ref) on the reference's lattice, and
-// compares them. `label` heads a printed table of the detections.
+// compares them, and checks the changes against both campaigns' points when
+// `change.point_check` (as `inspect` does). `label` heads a printed table of the detections.
 // `current_frames` > 0 keeps only the first that many current frames (a campaign that stopped
 // early).
 // `pose_error` (when given) then changes each current frame's pose (its index, the pose in the

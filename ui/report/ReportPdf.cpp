@@ -857,6 +857,18 @@ class Writer {
                  .arg(l.reference_wall_weight)
                  .arg(l.current_wall_weight),
              {}});
+      if (l.points_checked) {
+        const std::size_t dismissed = m_d.changes.set.dismissed.size();
+        rows.push_back(
+            {ReportPdf::tr("Checked against the points"),
+             dismissed == 0
+                 ? ReportPdf::tr("every change stands out of both surveys' own points by the "
+                                 "threshold or more")
+                 : ReportPdf::tr("%1 change(s) of the volumes dismissed: the surveys' own points "
+                                 "agree there within the threshold")
+                       .arg(count(dismissed)),
+             {}});
+      }
       if (m_d.changes.has_coverage) {
         const CoverageSummary& cov = m_d.changes.set.coverage;
         rows.push_back({ReportPdf::tr("Wall compared"),
