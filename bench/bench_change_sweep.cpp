@@ -10,7 +10,10 @@
 // scorer of the tests matches (centre in the box inflated by 0.25 m, one to one); every
 // detection that matches nothing is a false change.
 //
-//   bench_change_sweep [--aligned] [--seeds N] [--json FILE]
+//   bench_change_sweep [--aligned] [--seeds N] [--false-rate N] [--json FILE]
+//
+// --false-rate sets ChangeConfig::false_rate_per_100m (0: no false-alarm limit), to see what the
+// limit costs; the default is the detector's.
 //
 // Prints one table of found / placed per footprint and depth, the false changes per run, and the
 // smallest footprint and depth at which every change of that size and all larger ones was found.
@@ -74,7 +77,8 @@ struct Run {
   double lod_m = 0, seconds = 0;
 };
 
-sw::ChangeSet compareAligned(const sw::sim::SimConfig& config, sw::sim::Truth* truth) {
+sw::ChangeSet compareAligned(const sw::sim::SimConfig& config, const sw::ChangeConfig& change,
+                             sw::sim::Truth* truth) {
   sw::test::TempDir dir;
   sw::sim::simulate(config, dir.path());
   *truth = sw::sim::loadTruth(dir / "truth.json");
@@ -82,6 +86,7 @@ sw::ChangeSet compareAligned(const sw::sim::SimConfig& config, sw::sim::Truth* t
   ic.reference = dir / "reference";
   ic.current = dir / "current";
   ic.out_dir = dir / "inspection";
+  ic.change = change;
   sw::runInspection(ic);
   return sw::loadChanges(dir / "inspection" / "changes.json").set;
 }
@@ -90,6 +95,7 @@ int sweep(int argc, char** argv) {
   bool aligned = false;
   int seeds = 2;
   std::string json_path;
+  sw::ChangeConfig change;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--aligned") {
@@ -98,8 +104,12 @@ int sweep(int argc, char** argv) {
       seeds = std::atoi(argv[++i]);
     } else if (a == "--json" && i + 1 < argc) {
       json_path = argv[++i];
+    } else if (a == "--false-rate" && i + 1 < argc) {
+      change.false_rate_per_100m = std::atof(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: bench_change_sweep [--aligned] [--seeds N] [--json FILE]\n");
+      std::fprintf(stderr,
+                   "usage: bench_change_sweep [--aligned] [--seeds N] [--false-rate N] [--json "
+                   "FILE]\n");
       return 2;
     }
   }
@@ -116,10 +126,11 @@ int sweep(int argc, char** argv) {
       sw::sim::Truth truth;
       sw::ChangeSet set;
       if (aligned) {
-        set = compareAligned(config, &truth);
+        set = compareAligned(config, change, &truth);
       } else {
         sw::test::ComparedScene scene = sw::test::simulateAndCompare(
-            config, "sweep " + std::to_string(depth * 1000) + " mm, seed " + std::to_string(s));
+            config, "sweep " + std::to_string(depth * 1000) + " mm, seed " + std::to_string(s),
+            change);
         truth = scene.truth;
         set = std::move(scene.changes);
       }

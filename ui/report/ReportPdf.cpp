@@ -571,6 +571,8 @@ class Writer {
          ParameterLabel::Plain, nullptr},
         {"min_uncovered_area_m2", QT_TRANSLATE_NOOP("sw::ui::ReportPdf", "Smallest one-sided area"),
          ParameterLabel::SquareMetres, nullptr},
+        {"point_check", QT_TRANSLATE_NOOP("sw::ui::ReportPdf", "Checked against the points"),
+         ParameterLabel::Plain, nullptr},
     };
     return labels;
   }
@@ -858,16 +860,35 @@ class Writer {
                  .arg(l.current_wall_weight),
              {}});
       if (l.points_checked) {
-        const std::size_t dismissed = m_d.changes.set.dismissed.size();
-        rows.push_back(
-            {ReportPdf::tr("Checked against the points"),
-             dismissed == 0
-                 ? ReportPdf::tr("every change stands out of both surveys' own points by the "
-                                 "threshold or more")
-                 : ReportPdf::tr("%1 change(s) of the volumes dismissed: the surveys' own points "
-                                 "agree there within the threshold")
-                       .arg(count(dismissed)),
-             {}});
+        const std::vector<DetectedChange>& dismissed = m_d.changes.set.dismissed;
+        QString text;
+        if (dismissed.empty()) {
+          text = ReportPdf::tr(
+              "every change stands out of both surveys' own points by the threshold or more");
+        } else {
+          // The first few by depth; changes.json lists them all.
+          constexpr std::size_t kListed = 5;
+          QStringList where;
+          for (const DetectedChange& d : dismissed) {
+            if (static_cast<std::size_t>(where.size()) == kListed) {
+              where << ReportPdf::tr("%1 more in changes.json")
+                           .arg(count(dismissed.size() - kListed));
+              break;
+            }
+            where << ReportPdf::tr("%1 at %2 m (%3 in the volumes, %4 in the points)")
+                         .arg(ReportPdf::tr(toString(d.kind)), num(d.depth_m, 1),
+                              millimetres(d.max_displacement_m),
+                              millimetres(d.point_standout_m.value_or(0)));
+          }
+          text = (dismissed.size() == 1
+                      ? ReportPdf::tr("1 change of the volumes dismissed, which the surveys' own "
+                                      "points do not show: %1")
+                      : ReportPdf::tr("%1 changes of the volumes dismissed, which the surveys' "
+                                      "own points do not show: %2")
+                            .arg(count(dismissed.size())))
+                     .arg(where.join(QStringLiteral("; ")));
+        }
+        rows.push_back({ReportPdf::tr("Checked against the points"), text, {}});
       }
       if (m_d.changes.has_coverage) {
         const CoverageSummary& cov = m_d.changes.set.coverage;
