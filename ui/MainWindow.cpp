@@ -708,9 +708,14 @@ void MainWindow::refresh() {
     if (const auto range = layerZRange(*m_data->reference))
       parts << tr("volume %1 m to %2 m")
                    .arg(localNumber(-range->z_max, 1), localNumber(-range->z_min, 1));
-    if (m_data->changes)
-      parts << tr("%n change(s)", nullptr, static_cast<int>(m_data->changes->set.changes.size()));
-    else
+    if (m_data->changes) {
+      const ChangeSet& set = m_data->changes->set;
+      parts << tr("%n change(s)", nullptr, static_cast<int>(set.changes.size()));
+      // The volumes' changes that the campaigns' own points did not show (changes.json).
+      if (!set.dismissed.empty())
+        parts << tr("%n dismissed by the campaigns' points", nullptr,
+                    static_cast<int>(set.dismissed.size()));
+    } else
       parts << tr("not compared yet");
   } else {
     parts << tr("voxel %1 mm (settings)").arg(localNumber(AppSettings::load().voxel_m * 1e3, 0));
