@@ -470,6 +470,16 @@ void MainWindow::showInspection(std::shared_ptr<LoadedInspection> loaded) {
     // Decisions carried over from an earlier review colour the boxes.
     for (const DetectedChange& c : d.changes->set.changes)
       colourChangeBox(c.id);
+    // What the check against the campaigns' own points turned away is not in the list; the log
+    // says where it was and why.
+    for (const DetectedChange& c : d.changes->set.dismissed)
+      sw::logInfo(tr("Dismissed by the check against the campaigns' points: a %1 at %2 m, bearing "
+                     "%3°, %4 mm in the volumes but %5 mm in the points")
+                      .arg(tr(toString(c.kind)), localNumber(c.depth_m, 2),
+                           localNumber(c.bearing_deg, 0),
+                           localNumber(c.max_displacement_m * 1e3, 1),
+                           localNumber(c.point_standout_m.value_or(0) * 1e3, 1))
+                      .toStdString());
   }
   if (!loaded->developed.empty())
     m_developed->setData(std::move(loaded->developed));

@@ -18,7 +18,9 @@
 #include <QTabWidget>
 #include <QTableView>
 #include <QUndoStack>
+#include <filesystem>
 #include <memory>
+#include <nlohmann/json.hpp>
 
 #include "support/TestSupport.h"
 #include "ui/MainWindow.h"
@@ -26,6 +28,7 @@
 #include "ui/changes/ChangeListPanel.h"
 #include "ui/jobs/EventLoopMonitor.h"
 #include "ui/jobs/JobRunner.h"
+#include "ui/log/LogPanel.h"
 #include "ui/settings/Translation.h"
 #include "ui/slice/SliceViewer.h"
 #include "ui/view3d/ShaftView.h"
@@ -209,9 +212,26 @@ class TestMainWindow : public QObject {
     QCOMPARE(boxes_on_screen, rows);
     QVERIFY(all.save(dir + QStringLiteral("/3d-view-boxes.png")));
 
+    // A change that the check against the campaigns' points dismissed is named in the log when
+    // the results are opened (written into changes.json here: the demo's points dismiss none).
+    const std::filesystem::path changes_json = tmp.path() / "inspection" / "changes.json";
+    nlohmann::json doc = nlohmann::json::parse(sw::test::readFile(changes_json));
+    QVERIFY(doc.at("dismissed").empty());
+    nlohmann::json dismissed = doc.at("changes").at(0);
+    dismissed["depth_m"] = 12.5;
+    dismissed["point_standout_m"] = 0.0031;
+    doc["dismissed"] = nlohmann::json::array({dismissed});
+    sw::test::writeFile(changes_json, doc.dump(1));
+
     // The decisions survive opening the same results again.
     window.openInspection(str(tmp.path() / "inspection"));
     QVERIFY(window.waitUntilIdle(120'000));
+    const QString log = window.logPanel()->visibleText();
+    QVERIFY2(
+        log.contains(QStringLiteral("Dismissed by the check against the campaigns' points: a ")) &&
+            log.contains(QStringLiteral("at 12.50 m")) &&
+            log.contains(QStringLiteral("3.1 mm in the points")),
+        qPrintable(log.right(2000)));
     QVERIFY(list->model()->review(list->model()->rowOfChange(biggest)).status ==
             sw::ReviewStatus::Confirmed);
     QVERIFY(list->model()->review(list->model()->rowOfChange(other)).status ==
