@@ -44,13 +44,13 @@ struct Gathered {
 
 struct Hit {
   std::uint32_t change = 0;
-  Eigen::Vector3f p_box;  // relative to the box centre, world axes
+  Eigen::Vector3f p_about_center;  // world axes, relative to the box centre
   Eigen::Vector3f towards_sensor;
 };
 
 // The box's own coordinates of a point relative to its centre.
-Eigen::Vector3d inBoxFrame(const Box3& box, const Eigen::Vector3f& p_box) {
-  return box.axes * p_box.cast<double>();
+Eigen::Vector3d inBoxFrame(const Box3& box, const Eigen::Vector3f& p_about_center) {
+  return box.axes * p_about_center.cast<double>();
 }
 
 bool within(const Box3& box, const Eigen::Vector3d& q, double margin) {
@@ -108,7 +108,7 @@ std::vector<Gathered> gather(const Campaign& campaign, const std::vector<Detecte
   std::vector<Gathered> out(changes.size());
   for (const std::vector<Hit>& hits : per_frame)
     for (const Hit& h : hits) {
-      out[h.change].points.push_back(h.p_box);
+      out[h.change].points.push_back(h.p_about_center);
       out[h.change].towards_sensor.push_back(h.towards_sensor);
     }
   return out;
