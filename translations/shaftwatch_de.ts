@@ -1211,6 +1211,17 @@ Volumen: %5 m³</translation>
 <context>
     <name>sw::ui::MainWindow</name>
     <message numerus="yes">
+        <source>%n dismissed by the campaigns&apos; points</source>
+        <translation>
+            <numerusform>%n durch die Punkte der Messungen aussortiert</numerusform>
+            <numerusform>%n durch die Punkte der Messungen aussortiert</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Dismissed by the check against the campaigns&apos; points: a %1 at %2 m, bearing %3°, %4 mm in the volumes but %5 mm in the points</source>
+        <translation>Durch die Prüfung an den Punkten der Messungen aussortiert: %1 bei %2 m, Richtung %3°, %4 mm in den Volumen, aber %5 mm in den Punkten</translation>
+    </message>
+    <message numerus="yes">
         <location filename="../ui/MainWindow.cpp" line="84"/>
         <source>%1 (%n frame(s))</source>
         <translation>
@@ -1789,6 +1800,30 @@ Volumen: %5 m³</translation>
 </context>
 <context>
     <name>sw::ui::ReportPdf</name>
+    <message>
+        <source>Checked against the points</source>
+        <translation>Geprüft an den Punkten</translation>
+    </message>
+    <message>
+        <source>every change stands out of both surveys&apos; own points by the threshold or more</source>
+        <translation>jede Veränderung hebt sich um die Schwelle oder mehr aus den Punkten beider Messungen ab</translation>
+    </message>
+    <message>
+        <source>1 change of the volumes dismissed, which the surveys&apos; own points do not show: %1</source>
+        <translation>1 Veränderung der Volumen aussortiert, die die Punkte der Messungen nicht zeigen: %1</translation>
+    </message>
+    <message>
+        <source>%1 changes of the volumes dismissed, which the surveys&apos; own points do not show: %2</source>
+        <translation>%1 Veränderungen der Volumen aussortiert, die die Punkte der Messungen nicht zeigen: %2</translation>
+    </message>
+    <message>
+        <source>%1 at %2 m (%3 in the volumes, %4 in the points)</source>
+        <translation>%1 bei %2 m (%3 in den Volumen, %4 in den Punkten)</translation>
+    </message>
+    <message>
+        <source>%1 more in changes.json</source>
+        <translation>%1 weitere in changes.json</translation>
+    </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="378"/>
         <source>Page %1 of %2</source>
