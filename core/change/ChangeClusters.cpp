@@ -15,6 +15,7 @@
 #include <unordered_set>
 
 #include "core/align/CloudKdTree.h"
+#include "core/util/Statistics.h"
 
 namespace sw {
 namespace {
@@ -273,14 +274,6 @@ bool atVoxels(const Eigen::Vector3d& p_world,
       for (int dx = -1; dx <= 1; ++dx)
         if (voxels.count({v.x + dx, v.y + dy, v.z + dz}) != 0) return true;
   return false;
-}
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  const std::size_t k =
-      std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
 }
 
 // Standard normal cumulative distribution.

@@ -10,6 +10,7 @@
 
 #include "core/align/CloudKdTree.h"
 #include "core/campaign/CampaignCheck.h"
+#include "core/util/Statistics.h"
 
 namespace sw {
 namespace {
@@ -156,13 +157,6 @@ std::vector<float> distances(const std::vector<Eigen::Vector3f>& points, const G
   return out;
 }
 
-float upperQuartile(std::vector<float> v) {
-  const auto k = static_cast<std::ptrdiff_t>(
-      std::min(v.size() - 1, static_cast<std::size_t>(kQuantile * static_cast<double>(v.size()))));
-  std::nth_element(v.begin(), v.begin() + k, v.end());
-  return v[static_cast<std::size_t>(k)];
-}
-
 // How far the points of `mine` inside the box stand out of `other`'s surface, less how far those
 // of the ring around it do; nullopt with too few points inside.
 std::optional<double> standout(const Box3& box, const Gathered& mine, const Gathered& other,
@@ -180,9 +174,10 @@ std::optional<double> standout(const Box3& box, const Gathered& mine, const Gath
   const auto gap = static_cast<float>(kSurfaceGapVoxels * voxel_m);
   if (other.points.empty()) return gap;
   const CloudKdTree tree(other.points);
-  const float in = upperQuartile(distances(inside, other, tree, gap, sign));
-  const float around =
-      ring.size() < kMinPoints ? 0.0f : upperQuartile(distances(ring, other, tree, gap, sign));
+  const float in = percentile(distances(inside, other, tree, gap, sign), kQuantile);
+  const float around = ring.size() < kMinPoints
+                           ? 0.0f
+                           : percentile(distances(ring, other, tree, gap, sign), kQuantile);
   return static_cast<double>(in - std::max(0.0f, around));
 }
 

@@ -25,7 +25,9 @@ constexpr double kCircleSpread = 0.04;
 // Running median over this many bins: one bin pulled by an installation cannot bend the axis.
 constexpr int kMedianWindow = 5;
 
-double percentile(std::vector<double> v, double q) {
+// Element round(q * (n - 1)) in order: unlike sw::percentile (Statistics.h), symmetric in q and
+// 1 - q, which the trimmed extent below needs.
+double roundedPercentile(std::vector<double> v, double q) {
   const auto k = static_cast<std::ptrdiff_t>(std::llround(q * static_cast<double>(v.size() - 1)));
   std::nth_element(v.begin(), v.begin() + k, v.end());
   return v[static_cast<std::size_t>(k)];
@@ -42,8 +44,8 @@ Eigen::Vector2d extentCentre(const std::vector<Eigen::Vector2d>& pts) {
     x[i] = pts[i].x();
     y[i] = pts[i].y();
   }
-  return {0.5 * (percentile(x, kExtentTrim) + percentile(x, 1 - kExtentTrim)),
-          0.5 * (percentile(y, kExtentTrim) + percentile(y, 1 - kExtentTrim))};
+  return {0.5 * (roundedPercentile(x, kExtentTrim) + roundedPercentile(x, 1 - kExtentTrim)),
+          0.5 * (roundedPercentile(y, kExtentTrim) + roundedPercentile(y, 1 - kExtentTrim))};
 }
 
 ShaftAxis::Sample fitBin(const std::vector<Eigen::Vector2d>& pts, double z,

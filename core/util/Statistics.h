@@ -1,5 +1,5 @@
 #pragma once
-// Small robust statistics shared by the alignment and the reports.
+// Small robust statistics shared by the alignment, the change detection and the reports.
 #include <algorithm>
 #include <cstddef>
 #include <vector>
@@ -12,6 +12,16 @@ inline double median(std::vector<double> v) {
   auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
   return *mid;
+}
+
+// The q-quantile as element floor(q * n) in order (the last for q = 1); 0 for an empty vector.
+template <typename T>
+T percentile(std::vector<T> v, double q) {
+  if (v.empty()) return 0;
+  const std::size_t k =
+      std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size())));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
 }
 
 }  // namespace sw
