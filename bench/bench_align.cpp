@@ -212,6 +212,7 @@ struct Scene {
   std::vector<sw::Pose> target;     // current_T_world_sensor_in_ref of each
   std::map<Scenario, std::vector<sw::Pose>> start;
   std::optional<sw::TsdVolume> model;
+  std::optional<sw::RaycastIndex> model_index;  // built once, as alignCampaign does
   std::vector<sw::Measurements> measurements;
   double model_seconds = 0;
   double measurements_mean = 0;
@@ -266,6 +267,7 @@ const Scene& scene() {
     const auto t0 = Clock::now();
     sw::FuseConfig fuse;
     out.model.emplace(sw::fuseCampaign(reference, fuse).volume);
+    out.model_index.emplace(*out.model);
     out.model_seconds = seconds(t0, Clock::now());
     const auto truncation = static_cast<float>(fuse.volume.truncation_m);
 
@@ -334,7 +336,7 @@ FrameResult alignOurs(const Scene& s, std::size_t k, const sw::Pose& start, bool
   FrameResult r;
   const double c0 = processCpuSeconds();
   const auto t0 = Clock::now();
-  const sw::FrameAlignment a = sw::alignFrame(*s.model, s.measurements[k], prior, config);
+  const sw::FrameAlignment a = sw::alignFrame(*s.model_index, s.measurements[k], prior, config);
   r.seconds = seconds(t0, Clock::now());
   r.cpu_seconds = processCpuSeconds() - c0;
   r.T_world_sensor = a.T_world_sensor;

@@ -14,7 +14,9 @@
 //    The time split: PointsModel's constructor (the cube map) and the band allocation of
 //    integrate (detail::allocateBands on the filled volume, i.e. the lookups only, along the raw
 //    points: an upper bound) are timed alone; the voxel update is the rest.
-//  - Raycasting the 100k rays of the middle frame from its pose into the 21 fused frames.
+//  - Raycasting the 100k rays of the middle frame from its pose into the 21 fused frames,
+//    through the volume ("index:0") or through a RaycastIndex built once before the timing
+//    ("index:1", as the alignment casts); the index's construction is timed alone.
 //  - Memory: a 20 m stretch (41 frames at the simulator's default density, 250 x 80 rays, as in
 //    the survey presets) fused at 2 cm and 1 cm; TsdVolume::memoryBytes() per metre.
 //
@@ -28,6 +30,7 @@
 #include <cstddef>
 #include <deque>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "core/sim/Drift.h"
@@ -257,12 +260,17 @@ void BM_Raycast100k(benchmark::State& state) {
   // reuse 1: one result for every call, as the alignment keeps one between its stages;
   // reuse 0: a fresh result a call, whose first touch costs page faults.
   const bool reuse = state.range(2) != 0;
+  std::optional<sw::RaycastIndex> index;
+  if (state.range(3) != 0) index.emplace(volume);
   std::size_t hits = 0;
   sw::RaycastResult r;
   for (auto _ : state) {
     runWith(threads, [&] {
       if (!reuse) r = {};
-      sw::raycast(volume, s.T_world_sensor[mid], rays, {}, r);
+      if (index)
+        sw::raycast(*index, s.T_world_sensor[mid], rays, {}, r);
+      else
+        sw::raycast(volume, s.T_world_sensor[mid], rays, {}, r);
       hits = r.hits;
       benchmark::DoNotOptimize(r.range_m.data());
     });
@@ -272,6 +280,16 @@ void BM_Raycast100k(benchmark::State& state) {
   state.counters["rays_per_second"] =
       benchmark::Counter(static_cast<double>(rays.size()) * static_cast<double>(state.iterations()),
                          benchmark::Counter::kIsRate);
+}
+
+// The index alone, on the 21 fused frames (25.5k blocks at 2 cm).
+void BM_RaycastIndexBuild(benchmark::State& state) {
+  const sw::TsdVolume volume = fuseDense(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    const sw::RaycastIndex index(volume);
+    benchmark::DoNotOptimize(&index);
+  }
+  state.counters["blocks"] = static_cast<double>(volume.blockCount());
 }
 
 // Fuses the 41 frames of the 20 m stretch into a fresh volume per iteration (default arena),
@@ -348,13 +366,16 @@ BENCHMARK(BM_AllocateBands100k)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_Raycast100k)
-    ->ArgNames({"voxel_mm", "threads", "reuse"})
-    ->Args({20, 1, 1})
-    ->Args({20, 1, 0})
-    ->Args({20, 2, 1})
-    ->Args({20, 2, 0})
+    ->ArgNames({"voxel_mm", "threads", "reuse", "index"})
+    ->Args({20, 1, 1, 0})
+    ->Args({20, 1, 1, 1})
+    ->Args({20, 1, 0, 0})
+    ->Args({20, 2, 1, 0})
+    ->Args({20, 2, 1, 1})
+    ->Args({20, 2, 0, 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+BENCHMARK(BM_RaycastIndexBuild)->ArgNames({"voxel_mm"})->Arg(20)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FuseMemory20m)
     ->ArgName("voxel_mm")
     ->Arg(20)

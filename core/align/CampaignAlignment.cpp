@@ -61,6 +61,8 @@ AlignResult alignCampaign(const TsdVolume& model, const Campaign& current,
   const std::size_t n = current.frames.size();
   Pose T_fix = Pose::Identity();
   progress.update("aligning", 0.0);
+  // Every frame is cast into the one model: what raycasting needs of it is worked out once.
+  const RaycastIndex model_index(model);
   forEachInOrder(
       n, progress, [&](std::size_t i) { return makeSensorModel(current, i, config.fuse); },
       [&](std::size_t i, std::unique_ptr<SensorModel> sensor) {
@@ -81,7 +83,7 @@ AlignResult alignCampaign(const TsdVolume& model, const Campaign& current,
               isotropicInformation((mp.rotation_deg + mp.rotation_deg_per_m * f.travel_m) * kDeg,
                                    mp.translation_m + mp.translation_per_m * f.travel_m);
         }
-        f.alignment = alignFrame(model, sensor->measurements(), prior, config.frame);
+        f.alignment = alignFrame(model_index, sensor->measurements(), prior, config.frame);
         f.T_world_sensor_corrected = f.alignment.T_world_sensor;
         f.T_fix = f.T_world_sensor_corrected * f.T_world_sensor_estimated.inverse();
         f.correction_m =

@@ -32,7 +32,7 @@ Measurements thinned(const Measurements& all, std::size_t max_rays) {
 
 // Pairs each measurement whose ray hits the model with the plane there; with window > 0 each
 // ray is marched only within `window` of its measured range. `cast` is scratch memory.
-std::vector<PlaneMatch> associate(const TsdVolume& model, const Measurements& m,
+std::vector<PlaneMatch> associate(const RaycastIndex& model, const Measurements& m,
                                   const Pose& T_world_sensor, double min_cos_incidence,
                                   double window, RaycastResult& cast) {
   RaycastConfig rc;
@@ -67,9 +67,20 @@ std::vector<PlaneMatch> associate(const TsdVolume& model, const Measurements& m,
 void fieldCosts(const TsdVolume& model, const std::vector<Eigen::Vector3f>& points_sensor,
                 const Pose& T_world_sensor, std::vector<double>& out) {
   out.resize(points_sensor.size());
+  // A frame's points come in scan order, so that the next one usually lies in the same block:
+  // the last block found is kept, which saves most of the hash probes.
+  BlockIndex last_index{std::numeric_limits<std::int32_t>::min(), 0, 0};
+  const VoxelBlock* last_block = nullptr;
   for (std::size_t i = 0; i < points_sensor.size(); ++i) {
     const Eigen::Vector3d x = T_world_sensor * points_sensor[i].cast<double>();
-    const Voxel v = model.voxel(model.nearestVoxel(model.toVolume(x)));
+    const VoxelIndex voxel = model.nearestVoxel(model.toVolume(x));
+    if (const BlockIndex b = blockOf(voxel); !(b == last_index)) {
+      last_index = b;
+      last_block = model.findBlock(b);
+    }
+    const Voxel v = last_block != nullptr
+                        ? (*last_block)[static_cast<std::size_t>(offsetInBlock(voxel))]
+                        : Voxel{};
     const double d = std::min(std::abs(static_cast<double>(v.tsd())), 1.0);
     out[i] = v.observed() ? d * d : std::numeric_limits<double>::quiet_NaN();
   }
@@ -244,6 +255,12 @@ void FrameAlignConfig::validate() const {
 
 FrameAlignment alignFrame(const TsdVolume& model, const Measurements& measurements,
                           const PosePrior& prior, const FrameAlignConfig& config) {
+  return alignFrame(RaycastIndex(model), measurements, prior, config);
+}
+
+FrameAlignment alignFrame(const RaycastIndex& model_index, const Measurements& measurements,
+                          const PosePrior& prior, const FrameAlignConfig& config) {
+  const TsdVolume& model = model_index.volume();
   config.validate();
   MotionBasis basis = config.hold_tilt ? motionHoldingTilt(config.up_world) : fullMotion();
   const double min_cos = std::cos(config.max_incidence_deg * std::numbers::pi / 180);
@@ -261,7 +278,7 @@ FrameAlignment alignFrame(const TsdVolume& model, const Measurements& measuremen
     const Measurements m = thinned(measurements, stage.max_rays);
     out.rays = m.size();
     // Once the search has run, the pose is centimetres from right: march only near each range.
-    matches = associate(model, m, T, min_cos, search_ran ? config.ray_window_m : 0.0, cast);
+    matches = associate(model_index, m, T, min_cos, search_ran ? config.ray_window_m : 0.0, cast);
     out.matches = matches.size();
     lever = leverOf(matches, T, 1e-3);
     width = stage.kernel_width_m;

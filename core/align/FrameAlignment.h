@@ -95,5 +95,9 @@ struct FrameAlignment {
 // starting pose (its T_world_sensor) and how far it may be trusted.
 FrameAlignment alignFrame(const TsdVolume& model, const Measurements& measurements,
                           const PosePrior& prior, const FrameAlignConfig& config = {});
+// The same through a raycast index of the model, which a caller aligning many frames against one
+// model builds once (the same result).
+FrameAlignment alignFrame(const RaycastIndex& model, const Measurements& measurements,
+                          const PosePrior& prior, const FrameAlignConfig& config = {});
 
 }  // namespace sw

@@ -2,6 +2,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <array>
@@ -29,26 +30,32 @@ bool mayEndCrossing(const VoxelBlock& block) {
 // Inside it, a table with the slot of every cell's block (up to 4 M cells, 16 MB) or else an
 // occupancy bitmap (up to 256 M cells) answers without a hash probe, so that crossing empty space
 // costs one read from memory that stays in cache. When the box is larger still, the hash table
-// answers alone.
+// answers alone. With a RaycastIndex, the box is filled from the blocks of its layers alone.
 //
 // With the slot table, the grid also remembers per cell whether its block can end a crossing
-// (mayEndCrossing), found out by the first ray that enters it. Blocks of free space in front of a
-// wall and those that outliers left inside a shaft are then passed at the cost of that read.
+// (mayEndCrossing), found out by the first ray that enters it; an index knows the blocks that
+// cannot from earlier calls. Blocks of free space in front of a wall and those that outliers left
+// inside a shaft are then passed at the cost of that read.
 class BlockGrid {
  public:
-  BlockGrid(const TsdVolume& volume, const Eigen::Vector3f& lo_volume,
+  BlockGrid(const TsdVolume& volume, const RaycastIndex* index, const Eigen::Vector3f& lo_volume,
             const Eigen::Vector3f& hi_volume)
-      : volume_(volume) {
+      : volume_(volume), index_(index) {
     const BlockGridMap to_blocks(volume.voxelSize());
     const Eigen::Vector3f lo = to_blocks(lo_volume);
     const Eigen::Vector3f hi = to_blocks(hi_volume);
     if (!lo.allFinite() || !hi.allFinite() || volume.blockCount() == 0) return;
     Eigen::Vector3i b_lo = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());
     Eigen::Vector3i b_hi = Eigen::Vector3i::Constant(std::numeric_limits<int>::min());
-    for (const BlockIndex& b : volume.blockIndices()) {
-      const Eigen::Vector3i c(b.x, b.y, b.z);
-      b_lo = b_lo.cwiseMin(c);
-      b_hi = b_hi.cwiseMax(c);
+    if (index != nullptr) {
+      b_lo = index->blockLo();
+      b_hi = index->blockHi();
+    } else {
+      for (const BlockIndex& b : volume.blockIndices()) {
+        const Eigen::Vector3i c(b.x, b.y, b.z);
+        b_lo = b_lo.cwiseMin(c);
+        b_hi = b_hi.cwiseMax(c);
+      }
     }
     auto clampToInt = [](float x) {
       return floorToInt(std::clamp(x, -static_cast<float>(kBlockIndexLimit),
@@ -62,22 +69,51 @@ class BlockGrid {
     n_ = last - lo_ + Eigen::Vector3i::Ones();
     const double cells = n_.cast<double>().prod();
     if (n_.maxCoeff() > 4096 || cells > 256e6) return;
+    const std::span<const BlockIndex> keys = volume.blockIndices();
+    auto inside = [&](std::uint32_t slot, auto&& f) {
+      const Eigen::Vector3i c = Eigen::Vector3i(keys[slot].x, keys[slot].y, keys[slot].z) - lo_;
+      if ((c.array() >= 0).all() && (c.array() < n_.array()).all()) f(cellIndex(c), slot);
+    };
     auto forEachInside = [&](auto&& f) {
-      const std::span<const BlockIndex> keys = volume.blockIndices();
-      for (std::uint32_t slot = 0; slot < keys.size(); ++slot) {
-        const Eigen::Vector3i c = Eigen::Vector3i(keys[slot].x, keys[slot].y, keys[slot].z) - lo_;
-        if ((c.array() >= 0).all() && (c.array() < n_.array()).all()) f(cellIndex(c), slot);
+      if (index != nullptr) {
+        for (const std::uint32_t slot : index->slotsInLayers(lo_.z(), last.z()))
+          inside(slot, f);
+      } else {
+        for (std::uint32_t slot = 0; slot < keys.size(); ++slot)
+          inside(slot, f);
       }
     };
     if (cells <= 4e6 && volume.blockCount() <= kSlotMask) {
-      slots_.assign(static_cast<std::size_t>(n_.prod()), kEmpty);
-      forEachInside([&](std::size_t i, std::uint32_t slot) { slots_[i] = slot; });
+      // The calling thread's table memory, kept from call to call: a fresh table of up to 16 MB
+      // a call costs its page faults, and the alignment casts thousands of times. A cast that
+      // starts while the thread's memory is lent (a task stolen while this thread waits for the
+      // rays of another cast) gets its own.
+      const auto size = static_cast<std::size_t>(n_.prod());
+      thread_local TableMemory memory;
+      std::vector<std::uint32_t>* table = &own_;
+      if (!memory.lent) {
+        memory.lent = true;
+        lent_ = &memory;
+        table = &memory.cells;
+      }
+      if (table->size() < size) table->resize(size);
+      slots_ = table->data();
+      std::fill_n(slots_, size, kEmpty);
+      forEachInside([&](std::size_t i, std::uint32_t slot) {
+        slots_[i] = slot | (index != nullptr && index->passable(slot) ? kPass : kUnknown);
+      });
     } else {
       bits_.assign((static_cast<std::size_t>(n_.prod()) + 63) / 64, 0);
       forEachInside(
           [&](std::size_t i, std::uint32_t) { bits_[i >> 6] |= std::uint64_t{1} << (i & 63); });
     }
   }
+
+  ~BlockGrid() {
+    if (lent_ != nullptr) lent_->lent = false;
+  }
+  BlockGrid(const BlockGrid&) = delete;
+  BlockGrid& operator=(const BlockGrid&) = delete;
 
   // Cells [lo, lo + n) per axis; no block exists outside. n is zero when there are none.
   const Eigen::Vector3i& lo() const { return lo_; }
@@ -91,7 +127,7 @@ class BlockGrid {
 
   // False when the cell at `index` (cellIndex) has no block; true when it may have one.
   bool mayHold(std::size_t index) const {
-    if (!slots_.empty())
+    if (slots_ != nullptr)
       return std::atomic_ref<std::uint32_t>(slots_[index]).load(std::memory_order_relaxed) !=
              kEmpty;
     return bits_.empty() || (bits_[index >> 6] >> (index & 63) & 1) != 0;
@@ -101,7 +137,7 @@ class BlockGrid {
   // it, else kNoSlot; `passed` tells whether there is a block that was passed.
   std::uint32_t crossingSlot(std::size_t index, const Eigen::Vector3i& c, bool* passed) const {
     *passed = false;
-    if (slots_.empty()) return volume_.findSlot(absolute(c));
+    if (slots_ == nullptr) return volume_.findSlot(absolute(c));
     std::atomic_ref<std::uint32_t> entry(slots_[index]);
     const std::uint32_t e = entry.load(std::memory_order_relaxed);
     if (e == kEmpty) return TsdVolume::kNoSlot;
@@ -111,6 +147,7 @@ class BlockGrid {
       // Rays that race here compute the same answer.
       state = mayEndCrossing(volume_.block(slot)) ? kMarch : kPass;
       entry.store(slot | state, std::memory_order_relaxed);
+      if (index_ != nullptr && state == kPass) index_->rememberPassable(slot);
     }
     if (state == kPass) {
       *passed = true;
@@ -126,7 +163,7 @@ class BlockGrid {
     const bool inside = (c.array() >= 0).all() && (c.array() < n_.array()).all();
     if (!inside) return volume_.findSlot(b);
     const std::size_t i = cellIndex(c);
-    if (!slots_.empty()) {
+    if (slots_ != nullptr) {
       const std::uint32_t e =
           std::atomic_ref<std::uint32_t>(slots_[i]).load(std::memory_order_relaxed);
       return e == kEmpty ? TsdVolume::kNoSlot : (e & kSlotMask);
@@ -144,9 +181,17 @@ class BlockGrid {
                                  kStateMask = ~kSlotMask, kUnknown = 0, kPass = 1u << 30,
                                  kMarch = 2u << 30;
 
+  struct TableMemory {
+    std::vector<std::uint32_t> cells;
+    bool lent = false;
+  };
+
   const TsdVolume& volume_;
+  const RaycastIndex* index_;
   Eigen::Vector3i lo_ = Eigen::Vector3i::Zero(), n_ = Eigen::Vector3i::Zero();
-  mutable std::vector<std::uint32_t> slots_;  // per cell, written through std::atomic_ref
+  TableMemory* lent_ = nullptr;     // the thread's memory, while slots_ points into it
+  std::vector<std::uint32_t> own_;  // else this
+  std::uint32_t* slots_ = nullptr;  // per cell, written through std::atomic_ref
   std::vector<std::uint64_t> bits_;
 };
 
@@ -522,17 +567,8 @@ std::vector<std::uint32_t> coherentOrder(const RaySet& rays) {
   return order;
 }
 
-}  // namespace
-
-RaycastResult raycast(const TsdVolume& volume, const Pose& T_world_sensor, const RaySet& rays,
-                      const RaycastConfig& config) {
-  RaycastResult result;
-  raycast(volume, T_world_sensor, rays, config, result);
-  return result;
-}
-
-void raycast(const TsdVolume& volume, const Pose& T_world_sensor, const RaySet& rays,
-             const RaycastConfig& config, RaycastResult& result) {
+void castRays(const TsdVolume& volume, const RaycastIndex* index, const Pose& T_world_sensor,
+              const RaySet& rays, const RaycastConfig& config, RaycastResult& result) {
   const std::size_t n = rays.size();
   constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
   const bool windowed = !config.start_range_m.empty();
@@ -561,46 +597,105 @@ void raycast(const TsdVolume& volume, const Pose& T_world_sensor, const RaySet& 
   }
   lo.array() -= max_range;
   hi.array() += max_range;
-  const BlockGrid grid(volume, lo, hi);
+  const BlockGrid grid(volume, index, lo, hi);
   const float voxel = volume.voxelSize();
   const Marcher marcher{
       volume, grid, voxel, 1.0f / voxel, volume.truncation(), BlockGridMap(voxel)};
 
   const std::vector<std::uint32_t> order = coherentOrder(rays);
-  tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, n, 256),
-      [&](const tbb::blocked_range<std::size_t>& range) {
-        Sampler sampler(volume, grid);
-        for (std::size_t j = range.begin(); j != range.end(); ++j) {
-          const std::size_t i = order[j];
-          const Eigen::Vector3f o = R * rays.origins_sensor[i] + t;
-          const Eigen::Vector3f d = R * rays.directions_sensor[i];
-          const float t_start =
-              windowed ? std::max(config.min_range_m, config.start_range_m[i]) : config.min_range_m;
-          const float t_end = windowed ? std::min(max_range, config.end_range_m[i]) : max_range;
-          float t_hit = kNaN;
-          Eigen::Vector3f gradient;
-          if (t_end > t_start && volume.blockCount() != 0) {
-            t_hit = marcher.march(o, d, t_start, t_end, sampler, &gradient);
-            if (std::isfinite(t_hit) && !(gradient.squaredNorm() > 0)) t_hit = kNaN;
+  // Isolated, so that a thread waiting here for the others' rays does not start another cast,
+  // which would want the thread's slot table memory (BlockGrid).
+  tbb::this_task_arena::isolate([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, n, 256),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+          Sampler sampler(volume, grid);
+          for (std::size_t j = range.begin(); j != range.end(); ++j) {
+            const std::size_t i = order[j];
+            const Eigen::Vector3f o = R * rays.origins_sensor[i] + t;
+            const Eigen::Vector3f d = R * rays.directions_sensor[i];
+            const float t_start = windowed ? std::max(config.min_range_m, config.start_range_m[i])
+                                           : config.min_range_m;
+            const float t_end = windowed ? std::min(max_range, config.end_range_m[i]) : max_range;
+            float t_hit = kNaN;
+            Eigen::Vector3f gradient;
+            if (t_end > t_start && volume.blockCount() != 0) {
+              t_hit = marcher.march(o, d, t_start, t_end, sampler, &gradient);
+              if (std::isfinite(t_hit) && !(gradient.squaredNorm() > 0)) t_hit = kNaN;
+            }
+            if (!std::isfinite(t_hit)) {
+              result.points_sensor[i] = result.normals_sensor[i] = result.normals_world[i] =
+                  Eigen::Vector3f::Constant(kNaN);
+              result.points_world[i] = Eigen::Vector3d::Constant(static_cast<double>(kNaN));
+              continue;
+            }
+            const Eigen::Vector3f p = o + t_hit * d;
+            const Eigen::Vector3f normal = gradient.normalized();
+            result.hit[i] = 1;
+            result.range_m[i] = t_hit;
+            result.points_sensor[i] = rays.origins_sensor[i] + t_hit * rays.directions_sensor[i];
+            result.normals_sensor[i] = R_sensor_volume * normal;
+            result.points_world[i] = volume.toWorld(p);
+            result.normals_world[i] = normal;  // the volume frame has the world's axes
           }
-          if (!std::isfinite(t_hit)) {
-            result.points_sensor[i] = result.normals_sensor[i] = result.normals_world[i] =
-                Eigen::Vector3f::Constant(kNaN);
-            result.points_world[i] = Eigen::Vector3d::Constant(static_cast<double>(kNaN));
-            continue;
-          }
-          const Eigen::Vector3f p = o + t_hit * d;
-          const Eigen::Vector3f normal = gradient.normalized();
-          result.hit[i] = 1;
-          result.range_m[i] = t_hit;
-          result.points_sensor[i] = rays.origins_sensor[i] + t_hit * rays.directions_sensor[i];
-          result.normals_sensor[i] = R_sensor_volume * normal;
-          result.points_world[i] = volume.toWorld(p);
-          result.normals_world[i] = normal;  // the volume frame has the world's axes
-        }
-      });
+        });
+  });
   result.hits = static_cast<std::size_t>(std::count(result.hit.begin(), result.hit.end(), 1));
+}
+
+}  // namespace
+
+RaycastResult raycast(const TsdVolume& volume, const Pose& T_world_sensor, const RaySet& rays,
+                      const RaycastConfig& config) {
+  RaycastResult result;
+  raycast(volume, T_world_sensor, rays, config, result);
+  return result;
+}
+
+void raycast(const TsdVolume& volume, const Pose& T_world_sensor, const RaySet& rays,
+             const RaycastConfig& config, RaycastResult& result) {
+  castRays(volume, nullptr, T_world_sensor, rays, config, result);
+}
+
+void raycast(const RaycastIndex& index, const Pose& T_world_sensor, const RaySet& rays,
+             const RaycastConfig& config, RaycastResult& result) {
+  castRays(index.volume(), &index, T_world_sensor, rays, config, result);
+}
+
+RaycastIndex::RaycastIndex(const TsdVolume& volume)
+    : volume_(volume),
+      block_lo_(Eigen::Vector3i::Constant(std::numeric_limits<int>::max())),
+      block_hi_(Eigen::Vector3i::Constant(std::numeric_limits<int>::min())),
+      passable_(std::make_unique<std::atomic<std::uint8_t>[]>(volume.blockCount())) {
+  const std::span<const BlockIndex> keys = volume.blockIndices();
+  for (const BlockIndex& b : keys) {
+    const Eigen::Vector3i c(b.x, b.y, b.z);
+    block_lo_ = block_lo_.cwiseMin(c);
+    block_hi_ = block_hi_.cwiseMax(c);
+  }
+  if (keys.empty()) return;
+  // A counting sort by layer keeps the slots of a layer in slot order.
+  layer_start_.assign(static_cast<std::size_t>(block_hi_.z() - block_lo_.z()) + 2, 0);
+  for (const BlockIndex& b : keys)
+    ++layer_start_[static_cast<std::size_t>(b.z - block_lo_.z()) + 1];
+  for (std::size_t k = 1; k < layer_start_.size(); ++k)
+    layer_start_[k] += layer_start_[k - 1];
+  std::vector<std::uint32_t> next(layer_start_.begin(), layer_start_.end() - 1);
+  slots_by_layer_.resize(keys.size());
+  for (std::uint32_t slot = 0; slot < keys.size(); ++slot)
+    slots_by_layer_[next[static_cast<std::size_t>(keys[slot].z - block_lo_.z())]++] = slot;
+}
+
+std::span<const std::uint32_t> RaycastIndex::slotsInLayers(std::int32_t z_lo,
+                                                           std::int32_t z_hi) const {
+  if (slots_by_layer_.empty()) return {};
+  const std::int64_t last = static_cast<std::int64_t>(layer_start_.size()) - 2;
+  const std::int64_t a = std::clamp<std::int64_t>(std::int64_t{z_lo} - block_lo_.z(), 0, last + 1);
+  const std::int64_t b = std::clamp<std::int64_t>(std::int64_t{z_hi} - block_lo_.z(), -1, last);
+  if (b < a) return {};
+  const std::uint32_t begin = layer_start_[static_cast<std::size_t>(a)];
+  const std::uint32_t end = layer_start_[static_cast<std::size_t>(b) + 1];
+  return std::span<const std::uint32_t>(slots_by_layer_).subspan(begin, end - begin);
 }
 
 }  // namespace sw

@@ -9,7 +9,9 @@
 // sensor.
 
 #include <Eigen/Core>
+#include <atomic>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -38,12 +40,55 @@ struct RaycastResult {
   std::size_t hits = 0;
 };
 
+// What raycasting one volume again and again needs to know of it, kept between the calls (the
+// alignment casts every frame of a campaign into one reference volume):
+//  - its blocks by block layer along z, the shaft's axis, so that a call sets up the block cells
+//    within its rays' reach from the blocks of those layers alone, not from every block of a
+//    shaft hundreds of metres deep;
+//  - the blocks in which no ray's crossing can end (free space only), found out by the first ray
+//    that enters each and passed unread by every call after. A block in which one can end is
+//    read whole by the first ray of each call that enters it, which brings it into cache for
+//    the rays after (measured: remembering those too made casts slower, docs/performance.md).
+// A cast through the index gives the same result, to the bit, as one through the volume. The
+// index refers to the volume: build it once the volume is complete and do not change the volume
+// while the index is in use. Several threads may cast through one index at once.
+class RaycastIndex {
+ public:
+  explicit RaycastIndex(const TsdVolume& volume);
+
+  const TsdVolume& volume() const { return volume_; }
+
+  // ---- for the raycaster --------------------------------------------------------------------
+  // The box of all blocks (inclusive); empty (lo > hi) for a volume without blocks.
+  const Eigen::Vector3i& blockLo() const { return block_lo_; }
+  const Eigen::Vector3i& blockHi() const { return block_hi_; }
+  // The slots of the blocks with z_lo <= z <= z_hi.
+  std::span<const std::uint32_t> slotsInLayers(std::int32_t z_lo, std::int32_t z_hi) const;
+  // Whether the block at `slot` is known to hold no crossing's end.
+  bool passable(std::uint32_t slot) const {
+    return passable_[slot].load(std::memory_order_relaxed) != 0;
+  }
+  void rememberPassable(std::uint32_t slot) const {
+    passable_[slot].store(1, std::memory_order_relaxed);
+  }
+
+ private:
+  const TsdVolume& volume_;
+  Eigen::Vector3i block_lo_, block_hi_;
+  std::vector<std::uint32_t> slots_by_layer_;  // sorted by block z
+  std::vector<std::uint32_t> layer_start_;     // layer z = block_lo_.z() + k: [k], [k + 1])
+  std::unique_ptr<std::atomic<std::uint8_t>[]> passable_;  // per slot, 0 or 1
+};
+
 RaycastResult raycast(const TsdVolume& volume, const Pose& T_world_sensor, const RaySet& rays,
                       const RaycastConfig& config = {});
 // The same into `result`, reusing its memory. A caller that casts again and again (an alignment
 // iteration, a benchmark) keeps one result: 65 bytes a ray of fresh memory a call are otherwise
 // a large part of the cost, in page faults.
 void raycast(const TsdVolume& volume, const Pose& T_world_sensor, const RaySet& rays,
+             const RaycastConfig& config, RaycastResult& result);
+// The same through an index of the volume, for a caller that casts into one volume many times.
+void raycast(const RaycastIndex& index, const Pose& T_world_sensor, const RaySet& rays,
              const RaycastConfig& config, RaycastResult& result);
 
 }  // namespace sw
