@@ -67,20 +67,9 @@ std::vector<PlaneMatch> associate(const RaycastIndex& model, const Measurements&
 void fieldCosts(const TsdVolume& model, const std::vector<Eigen::Vector3f>& points_sensor,
                 const Pose& T_world_sensor, std::vector<double>& out) {
   out.resize(points_sensor.size());
-  // A frame's points come in scan order, so that the next one usually lies in the same block:
-  // the last block found is kept, which saves most of the hash probes.
-  BlockIndex last_index{std::numeric_limits<std::int32_t>::min(), 0, 0};
-  const VoxelBlock* last_block = nullptr;
   for (std::size_t i = 0; i < points_sensor.size(); ++i) {
     const Eigen::Vector3d x = T_world_sensor * points_sensor[i].cast<double>();
-    const VoxelIndex voxel = model.nearestVoxel(model.toVolume(x));
-    if (const BlockIndex b = blockOf(voxel); !(b == last_index)) {
-      last_index = b;
-      last_block = model.findBlock(b);
-    }
-    const Voxel v = last_block != nullptr
-                        ? (*last_block)[static_cast<std::size_t>(offsetInBlock(voxel))]
-                        : Voxel{};
+    const Voxel v = model.voxel(model.nearestVoxel(model.toVolume(x)));
     const double d = std::min(std::abs(static_cast<double>(v.tsd())), 1.0);
     out[i] = v.observed() ? d * d : std::numeric_limits<double>::quiet_NaN();
   }
