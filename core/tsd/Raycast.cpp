@@ -85,9 +85,9 @@ class BlockGrid {
     };
     if (cells <= 4e6 && volume.blockCount() <= kSlotMask) {
       // The calling thread's table memory, kept from call to call: a fresh table of up to 16 MB
-      // a call costs its page faults, and the alignment casts thousands of times. A cast that
-      // starts while the thread's memory is lent (a task stolen while this thread waits for the
-      // rays of another cast) gets its own.
+      // a call costs its page faults, and the alignment casts thousands of times. castRays
+      // isolates its loop, so that no other cast starts on this thread while the memory is
+      // lent; one that did would get its own.
       const auto size = static_cast<std::size_t>(n_.prod());
       thread_local TableMemory memory;
       std::vector<std::uint32_t>* table = &own_;
@@ -659,11 +659,14 @@ void raycast(const TsdVolume& volume, const Pose& T_world_sensor, const RaySet& 
 
 void raycast(const RaycastIndex& index, const Pose& T_world_sensor, const RaySet& rays,
              const RaycastConfig& config, RaycastResult& result) {
+  if (index.volume().blockCount() != index.blockCount())
+    throw std::logic_error("raycast: the volume has changed since its RaycastIndex was built");
   castRays(index.volume(), &index, T_world_sensor, rays, config, result);
 }
 
 RaycastIndex::RaycastIndex(const TsdVolume& volume)
     : volume_(volume),
+      block_count_(volume.blockCount()),
       block_lo_(Eigen::Vector3i::Constant(std::numeric_limits<int>::max())),
       block_hi_(Eigen::Vector3i::Constant(std::numeric_limits<int>::min())),
       passable_(std::make_unique<std::atomic<std::uint8_t>[]>(volume.blockCount())) {

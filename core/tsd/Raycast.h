@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -57,6 +58,9 @@ class RaycastIndex {
   explicit RaycastIndex(const TsdVolume& volume);
 
   const TsdVolume& volume() const { return volume_; }
+  // The volume's block count when the index was built; a cast through an index whose volume has
+  // since gained blocks throws std::logic_error.
+  std::size_t blockCount() const { return block_count_; }
 
   // ---- for the raycaster --------------------------------------------------------------------
   // The box of all blocks (inclusive); empty (lo > hi) for a volume without blocks.
@@ -74,6 +78,7 @@ class RaycastIndex {
 
  private:
   const TsdVolume& volume_;
+  std::size_t block_count_;
   Eigen::Vector3i block_lo_, block_hi_;
   std::vector<std::uint32_t> slots_by_layer_;  // sorted by block z
   std::vector<std::uint32_t> layer_start_;     // layer z = block_lo_.z() + k: [k], [k + 1])

@@ -5,6 +5,7 @@
 
 #include <cstring>
 #include <set>
+#include <stdexcept>
 #include <vector>
 
 #include "core/tsd/Raycast.h"
@@ -133,6 +134,19 @@ TEST(RaycastIndex, EveryBlockIsInItsLayerOnce) {
   EXPECT_EQ(index.slotsInLayers(lo.z() + 1, lo.z()).size(), 0u);  // an empty range
   EXPECT_EQ(index.slotsInLayers(hi.z() + 1, hi.z() + 9).size(), 0u);
   EXPECT_EQ(index.slotsInLayers(lo.z() - 9, lo.z() - 1).size(), 0u);
+}
+
+TEST(RaycastIndex, RefusesAVolumeThatGainedBlocksSinceItWasBuilt) {
+  TsdVolume volume(VolumeConfig{});
+  volume.allocate({0, 0, 0});
+  const RaycastIndex index(volume);
+  volume.allocate({1, 0, 0});
+  RaySet rays;
+  rays.origins_sensor.assign(1, Eigen::Vector3f::Zero());
+  rays.directions_sensor.assign(1, Eigen::Vector3f::UnitX());
+  rays.max_range_m = 1;
+  RaycastResult r;
+  EXPECT_THROW(raycast(index, Pose::Identity(), rays, {}, r), std::logic_error);
 }
 
 TEST(RaycastIndex, AnEmptyVolumeIsHitNowhere) {
