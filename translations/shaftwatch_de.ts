@@ -152,56 +152,6 @@
     </message>
 </context>
 <context>
-    <name>sw::ui</name>
-    <message>
-        <location filename="../ui/report/ReportFigures.cpp" line="97"/>
-        <source>loss</source>
-        <translation type="unfinished">Abtrag</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportFigures.cpp" line="97"/>
-        <source>gain</source>
-        <translation type="unfinished">Zuwachs</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportFigures.cpp" line="103"/>
-        <location filename="../ui/report/ReportFigures.cpp" line="522"/>
-        <source>%1 mm</source>
-        <translation type="unfinished">%1 mm</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportFigures.cpp" line="366"/>
-        <source>bearing (°)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportFigures.cpp" line="368"/>
-        <source>depth (m)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportFigures.cpp" line="521"/>
-        <source>%1 cm</source>
-        <translation type="unfinished">%1 cm</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportFigures.cpp" line="527"/>
-        <location filename="../ui/report/ReportFigures.cpp" line="591"/>
-        <source> m</source>
-        <translation type="unfinished"> m</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportFigures.cpp" line="610"/>
-        <source>Seen from the shaft; relief exaggerated ×%1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportFigures.cpp" line="612"/>
-        <source>Seen from the shaft; relief to scale</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
     <name>sw::ui::AppSettings</name>
     <message>
         <location filename="../ui/settings/AppSettings.cpp" line="86"/>
@@ -1211,6 +1161,7 @@ Volumen: %5 m³</translation>
 <context>
     <name>sw::ui::MainWindow</name>
     <message numerus="yes">
+        <location filename="../ui/MainWindow.cpp" line="726"/>
         <source>%n dismissed by the campaigns&apos; points</source>
         <translation>
             <numerusform>%n durch die Punkte der Messungen aussortiert</numerusform>
@@ -1218,11 +1169,12 @@ Volumen: %5 m³</translation>
         </translation>
     </message>
     <message>
+        <location filename="../ui/MainWindow.cpp" line="476"/>
         <source>Dismissed by the check against the campaigns&apos; points: a %1 at %2 m, bearing %3°, %4 mm in the volumes but %5 mm in the points</source>
         <translation>Durch die Prüfung an den Punkten der Messungen aussortiert: %1 bei %2 m, Richtung %3°, %4 mm in den Volumen, aber %5 mm in den Punkten</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="84"/>
+        <location filename="../ui/MainWindow.cpp" line="85"/>
         <source>%1 (%n frame(s))</source>
         <translation>
             <numerusform>%1 (%n Aufnahme)</numerusform>
@@ -1437,297 +1389,297 @@ Volumen: %5 m³</translation>
         <translation>Bericht geschrieben: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="292"/>
+        <location filename="../ui/MainWindow.cpp" line="303"/>
         <source>Slices</source>
         <translation>Schnitte</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="293"/>
+        <location filename="../ui/MainWindow.cpp" line="304"/>
         <source>Developed view</source>
         <translation>Abwicklung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="294"/>
+        <location filename="../ui/MainWindow.cpp" line="305"/>
         <source>Changes</source>
         <translation>Veränderungen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="295"/>
+        <location filename="../ui/MainWindow.cpp" line="306"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="296"/>
+        <location filename="../ui/MainWindow.cpp" line="307"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="297"/>
+        <location filename="../ui/MainWindow.cpp" line="308"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="298"/>
+        <location filename="../ui/MainWindow.cpp" line="309"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="299"/>
+        <location filename="../ui/MainWindow.cpp" line="310"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="300"/>
+        <location filename="../ui/MainWindow.cpp" line="311"/>
         <source>&amp;Inspection</source>
         <translation>&amp;Inspektion</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="301"/>
+        <location filename="../ui/MainWindow.cpp" line="312"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="302"/>
+        <location filename="../ui/MainWindow.cpp" line="313"/>
         <source>Open &amp;reference campaign...</source>
         <translation>&amp;Referenzmessung öffnen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="303"/>
+        <location filename="../ui/MainWindow.cpp" line="314"/>
         <source>The earlier campaign: the shaft as it was</source>
         <translation>Die frühere Messkampagne: der Schacht im Ausgangszustand</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="304"/>
+        <location filename="../ui/MainWindow.cpp" line="315"/>
         <source>Open &amp;current campaign...</source>
         <translation>&amp;Folgemessung öffnen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="305"/>
+        <location filename="../ui/MainWindow.cpp" line="316"/>
         <source>The later campaign, compared with the reference</source>
         <translation>Die spätere Messkampagne, die mit der Referenzmessung verglichen wird</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="306"/>
+        <location filename="../ui/MainWindow.cpp" line="317"/>
         <source>Open &amp;inspection results...</source>
         <translation>&amp;Inspektionsergebnisse öffnen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="307"/>
+        <location filename="../ui/MainWindow.cpp" line="318"/>
         <source>A folder written by an earlier inspection</source>
         <translation>Ein Ordner mit den Ergebnissen einer früheren Inspektion</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="308"/>
+        <location filename="../ui/MainWindow.cpp" line="319"/>
         <source>&amp;Run inspection</source>
         <translation>Inspektion &amp;starten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="309"/>
+        <location filename="../ui/MainWindow.cpp" line="320"/>
         <source>Fuse, align and compare the two campaigns (F5)</source>
         <translation>Die beiden Messkampagnen fusionieren, ausrichten und vergleichen (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="310"/>
+        <location filename="../ui/MainWindow.cpp" line="321"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="311"/>
+        <location filename="../ui/MainWindow.cpp" line="322"/>
         <source>&amp;Settings...</source>
         <translation>&amp;Einstellungen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="312"/>
+        <location filename="../ui/MainWindow.cpp" line="323"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="313"/>
+        <location filename="../ui/MainWindow.cpp" line="324"/>
         <source>&amp;Undo decision</source>
         <translation>Entscheidung &amp;rückgängig machen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="314"/>
+        <location filename="../ui/MainWindow.cpp" line="325"/>
         <source>&amp;Redo decision</source>
         <translation>Entscheidung &amp;wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="315"/>
+        <location filename="../ui/MainWindow.cpp" line="326"/>
         <source>&amp;Fit all</source>
         <translation>&amp;Gesamtansicht</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="316"/>
+        <location filename="../ui/MainWindow.cpp" line="327"/>
         <source>Look &amp;down the shaft</source>
         <translation>Blick von &amp;oben</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="317"/>
+        <location filename="../ui/MainWindow.cpp" line="328"/>
         <source>Look at the &amp;selection</source>
         <translation>Zur &amp;Auswahl</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="318"/>
+        <location filename="../ui/MainWindow.cpp" line="329"/>
         <source>&amp;About ShaftWatch</source>
         <translation>&amp;Über ShaftWatch</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="334"/>
+        <location filename="../ui/MainWindow.cpp" line="345"/>
         <source>Opened the %1 campaign %2</source>
         <translation>%1 geöffnet: %2</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="335"/>
+        <location filename="../ui/MainWindow.cpp" line="346"/>
         <source>reference</source>
         <translation>Referenzmessung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="335"/>
+        <location filename="../ui/MainWindow.cpp" line="346"/>
         <source>current</source>
         <translation>Folgemessung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="343"/>
+        <location filename="../ui/MainWindow.cpp" line="354"/>
         <source>Opening the campaign</source>
         <translation>Öffnen der Messkampagne</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="350"/>
+        <location filename="../ui/MainWindow.cpp" line="361"/>
         <source>Reference campaign</source>
         <translation>Referenzmessung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="350"/>
+        <location filename="../ui/MainWindow.cpp" line="361"/>
         <source>Current campaign</source>
         <translation>Folgemessung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="355"/>
+        <location filename="../ui/MainWindow.cpp" line="366"/>
         <source>Inspection results</source>
         <translation>Inspektionsergebnisse</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="379"/>
+        <location filename="../ui/MainWindow.cpp" line="390"/>
         <source>Run inspection</source>
         <translation>Inspektion starten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="380"/>
+        <location filename="../ui/MainWindow.cpp" line="391"/>
         <source>Open a reference and a current campaign first.</source>
         <translation>Bitte zuerst eine Referenzmessung und eine Folgemessung öffnen.</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="389"/>
+        <location filename="../ui/MainWindow.cpp" line="400"/>
         <source>Inspection results go to %1</source>
         <translation>Die Inspektionsergebnisse werden in %1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="393"/>
+        <location filename="../ui/MainWindow.cpp" line="404"/>
         <source>Running the inspection</source>
         <translation>Inspektion</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="401"/>
+        <location filename="../ui/MainWindow.cpp" line="412"/>
         <source>Loading the results</source>
         <translation>Laden der Ergebnisse</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="408"/>
+        <location filename="../ui/MainWindow.cpp" line="419"/>
         <source>Loading the inspection</source>
         <translation>Laden der Inspektion</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="455"/>
+        <location filename="../ui/MainWindow.cpp" line="469"/>
         <source>Opening the change list</source>
         <translation>Öffnen der Veränderungsliste</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="463"/>
+        <location filename="../ui/MainWindow.cpp" line="487"/>
         <source>The developed view needs both volumes of a finished inspection.</source>
         <translation>Die Abwicklung benötigt beide Volumen einer abgeschlossenen Inspektion.</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="563"/>
+        <location filename="../ui/MainWindow.cpp" line="587"/>
         <source>About ShaftWatch</source>
         <translation>Über ShaftWatch</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="564"/>
+        <location filename="../ui/MainWindow.cpp" line="588"/>
         <source>&lt;h3&gt;ShaftWatch %1&lt;/h3&gt;&lt;p&gt;Change detection in vertical mine shafts: two measurement campaigns are fused into truncated signed distance volumes, the later one is aligned to the earlier one, and the shaft wall is compared slice by slice.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;ShaftWatch %1&lt;/h3&gt;&lt;p&gt;Veränderungserkennung in seigeren Schächten: Zwei Messkampagnen werden zu trunkierten vorzeichenbehafteten Distanzvolumen fusioniert, die spätere wird auf die frühere ausgerichtet, und die Schachtwand wird Schnitt für Schnitt verglichen.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="580"/>
-        <location filename="../ui/MainWindow.cpp" line="650"/>
+        <location filename="../ui/MainWindow.cpp" line="604"/>
+        <location filename="../ui/MainWindow.cpp" line="674"/>
         <location filename="../ui/MainWindowProject.cpp" line="166"/>
         <location filename="../ui/MainWindowProject.cpp" line="167"/>
         <source>Open project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="597"/>
-        <location filename="../ui/MainWindow.cpp" line="607"/>
+        <location filename="../ui/MainWindow.cpp" line="621"/>
+        <location filename="../ui/MainWindow.cpp" line="631"/>
         <source>Quit ShaftWatch</source>
         <translation>ShaftWatch beenden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="598"/>
+        <location filename="../ui/MainWindow.cpp" line="622"/>
         <source>%1 is still running. Cancel it and quit? Steps already finished are kept and are not redone next time.</source>
         <translation>%1 läuft noch. Abbrechen und beenden? Bereits abgeschlossene Schritte bleiben erhalten und werden beim nächsten Mal nicht wiederholt.</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="633"/>
+        <location filename="../ui/MainWindow.cpp" line="657"/>
         <source>Project %1</source>
         <translation>Projekt %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="635"/>
-        <location filename="../ui/MainWindow.cpp" line="677"/>
+        <location filename="../ui/MainWindow.cpp" line="659"/>
+        <location filename="../ui/MainWindow.cpp" line="701"/>
         <source>Inspection %1</source>
         <translation>Inspektion %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="637"/>
+        <location filename="../ui/MainWindow.cpp" line="661"/>
         <source>%1 and %2</source>
         <translation>%1 und %2</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="680"/>
+        <location filename="../ui/MainWindow.cpp" line="704"/>
         <source>Reference: %1</source>
         <translation>Referenzmessung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="682"/>
+        <location filename="../ui/MainWindow.cpp" line="706"/>
         <source>shaft %1 m to %2 m (%3 m)</source>
         <translation>Schacht %1 bis %2 m (%3 m)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="685"/>
+        <location filename="../ui/MainWindow.cpp" line="709"/>
         <source>No reference</source>
         <translation>Keine Referenzmessung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="688"/>
+        <location filename="../ui/MainWindow.cpp" line="712"/>
         <source>Current: %1</source>
         <translation>Folgemessung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="690"/>
+        <location filename="../ui/MainWindow.cpp" line="714"/>
         <source>no current</source>
         <translation>keine Folgemessung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="693"/>
+        <location filename="../ui/MainWindow.cpp" line="717"/>
         <source>voxel %1 mm</source>
         <translation>Voxel %1 mm</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="695"/>
+        <location filename="../ui/MainWindow.cpp" line="719"/>
         <source>volume %1 m to %2 m</source>
         <translation>Volumen %1 bis %2 m</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="698"/>
+        <location filename="../ui/MainWindow.cpp" line="723"/>
         <source>%n change(s)</source>
         <translation>
             <numerusform>%n Veränderung</numerusform>
@@ -1735,12 +1687,12 @@ Volumen: %5 m³</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="700"/>
+        <location filename="../ui/MainWindow.cpp" line="729"/>
         <source>not compared yet</source>
         <translation>noch nicht verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="702"/>
+        <location filename="../ui/MainWindow.cpp" line="731"/>
         <source>voxel %1 mm (settings)</source>
         <translation>Voxel %1 mm (Einstellungen)</translation>
     </message>
@@ -1801,896 +1753,957 @@ Volumen: %5 m³</translation>
 <context>
     <name>sw::ui::ReportPdf</name>
     <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="581"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="899"/>
         <source>Checked against the points</source>
         <translation>Geprüft an den Punkten</translation>
     </message>
     <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="874"/>
         <source>every change stands out of both surveys&apos; own points by the threshold or more</source>
         <translation>jede Veränderung hebt sich um die Schwelle oder mehr aus den Punkten beider Messungen ab</translation>
     </message>
     <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="892"/>
         <source>1 change of the volumes dismissed, which the surveys&apos; own points do not show: %1</source>
         <translation>1 Veränderung der Volumen aussortiert, die die Punkte der Messungen nicht zeigen: %1</translation>
     </message>
     <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="894"/>
         <source>%1 changes of the volumes dismissed, which the surveys&apos; own points do not show: %2</source>
         <translation>%1 Veränderungen der Volumen aussortiert, die die Punkte der Messungen nicht zeigen: %2</translation>
     </message>
     <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="886"/>
         <source>%1 at %2 m (%3 in the volumes, %4 in the points)</source>
         <translation>%1 bei %2 m (%3 in den Volumen, %4 in den Punkten)</translation>
     </message>
     <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="882"/>
         <source>%1 more in changes.json</source>
         <translation>%1 weitere in changes.json</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="378"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="385"/>
         <source>Page %1 of %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Seite %1 von %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="376"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="383"/>
         <source>Fingerprint %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Fingerabdruck %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="413"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="420"/>
         <source>ShaftWatch inspection report</source>
-        <translation type="unfinished"></translation>
+        <translation>ShaftWatch-Prüfbericht</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="415"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="422"/>
         <source>Inspection report</source>
-        <translation type="unfinished"></translation>
+        <translation>Prüfbericht</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="460"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="467"/>
         <source>%1 m</source>
-        <translation type="unfinished">%1 m</translation>
+        <translation>%1 m</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="463"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="599"/>
+        <location filename="../ui/report/ReportFigures.cpp" line="100"/>
+        <location filename="../ui/report/ReportFigures.cpp" line="519"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="470"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="608"/>
         <source>%1 mm</source>
-        <translation type="unfinished">%1 mm</translation>
+        <translation>%1 mm</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="466"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="473"/>
         <source>%1°</source>
-        <translation type="unfinished">%1°</translation>
+        <translation>%1°</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="469"/>
-        <source>gain</source>
-        <translation type="unfinished">Zuwachs</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="469"/>
-        <source>loss</source>
-        <translation type="unfinished">Abtrag</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="474"/>
-        <source>confirmed</source>
-        <translation type="unfinished">bestätigt</translation>
-    </message>
-    <message>
+        <location filename="../ui/report/ReportFigures.cpp" line="94"/>
         <location filename="../ui/report/ReportPdf.cpp" line="476"/>
+        <source>gain</source>
+        <translation>Zuwachs</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportFigures.cpp" line="94"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="476"/>
+        <source>loss</source>
+        <translation>Abtrag</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportFigures.cpp" line="363"/>
+        <source>bearing (°)</source>
+        <translation>Azimut (°)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportFigures.cpp" line="365"/>
+        <source>depth (m)</source>
+        <translation>Teufe (m)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportFigures.cpp" line="518"/>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportFigures.cpp" line="524"/>
+        <location filename="../ui/report/ReportFigures.cpp" line="588"/>
+        <source> m</source>
+        <translation> m</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportFigures.cpp" line="608"/>
+        <source>Seen from the shaft; relief exaggerated ×%1</source>
+        <translation>Blick vom Schacht; Relief ×%1 überhöht</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportFigures.cpp" line="610"/>
+        <source>Seen from the shaft; relief to scale</source>
+        <translation>Blick vom Schacht; Relief maßstäblich</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="481"/>
+        <source>confirmed</source>
+        <translation>bestätigt</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="483"/>
         <source>rejected</source>
-        <translation type="unfinished">verworfen</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="480"/>
-        <source>pending</source>
-        <translation type="unfinished">offen</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="485"/>
-        <source>low</source>
-        <translation type="unfinished"></translation>
+        <translation>verworfen</translation>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="487"/>
+        <source>pending</source>
+        <translation>offen</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="492"/>
+        <source>low</source>
+        <translation>gering</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="494"/>
         <source>medium</source>
-        <translation type="unfinished"></translation>
+        <translation>mittel</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="489"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="496"/>
         <source>high</source>
-        <translation type="unfinished"></translation>
+        <translation>hoch</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="491"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="498"/>
         <source>critical</source>
-        <translation type="unfinished"></translation>
+        <translation>kritisch</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="495"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="502"/>
         <source>not assessed</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht bewertet</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="508"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="515"/>
         <source>(unnamed)</source>
-        <translation type="unfinished"></translation>
+        <translation>(unbenannt)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="584"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="573"/>
+        <source>Fewest observations, at most</source>
+        <translation>Mindestzahl Beobachtungen, höchstens</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="593"/>
         <source>automatic</source>
-        <translation type="unfinished"></translation>
+        <translation>automatisch</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="585"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="594"/>
         <source>yes</source>
-        <translation type="unfinished"></translation>
+        <translation>ja</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="585"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="594"/>
         <source>no</source>
-        <translation type="unfinished"></translation>
+        <translation>nein</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="657"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="666"/>
         <source>SHAFT INSPECTION REPORT</source>
-        <translation type="unfinished"></translation>
+        <translation>SCHACHTPRÜFBERICHT</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="662"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="671"/>
         <source>Unnamed site</source>
-        <translation type="unfinished"></translation>
+        <translation>Unbenannter Ort</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="665"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="674"/>
         <source>Change detection between two surveys of the shaft wall</source>
-        <translation type="unfinished"></translation>
+        <translation>Veränderungserkennung zwischen zwei Messungen der Schachtwand</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="667"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="676"/>
         <source>Survey of %1 compared with the survey of %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Messung vom %1 verglichen mit der Messung vom %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="672"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="681"/>
         <source>Made from an inspection folder, not a project: no decisions are recorded, so every change is pending. This report lists what was detected; it is not a record of an examination and has no sign-off.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aus einem Inspektionsordner erstellt, nicht aus einem Projekt: Es sind keine Entscheidungen erfasst, daher ist jede Veränderung offen. Dieser Bericht listet auf, was erkannt wurde; er ist kein Nachweis einer Prüfung und hat keine Unterzeichnung.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="683"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="692"/>
         <source>Mine</source>
-        <translation type="unfinished"></translation>
+        <translation>Bergwerk</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="684"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="693"/>
         <source>Shaft</source>
-        <translation type="unfinished"></translation>
+        <translation>Schacht</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="685"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="694"/>
         <source>Compartment</source>
-        <translation type="unfinished"></translation>
+        <translation>Trum</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="686"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="695"/>
         <source>Inspector</source>
-        <translation type="unfinished"></translation>
+        <translation>Prüfer</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="689"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="698"/>
         <source>Project</source>
         <translation>Projekt</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="689"/>
-        <source>Inspection folder</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="692"/>
-        <source>Software</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="693"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1196"/>
-        <source>ShaftWatch %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <location filename="../ui/report/ReportPdf.cpp" line="698"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1167"/>
-        <source>Fingerprint</source>
-        <translation type="unfinished"></translation>
+        <source>Inspection folder</source>
+        <translation>Inspektionsordner</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="701"/>
+        <source>Software</source>
+        <translation>Software</translation>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="702"/>
-        <source>Warning: %1</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/report/ReportPdf.cpp" line="1247"/>
+        <source>ShaftWatch %1</source>
+        <translation>ShaftWatch %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="639"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="641"/>
-        <source>Parameter</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="640"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="642"/>
-        <source>Value</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/report/ReportPdf.cpp" line="707"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1218"/>
+        <source>Fingerprint</source>
+        <translation>Fingerabdruck</translation>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="711"/>
+        <source>Warning: %1</source>
+        <translation>Warnung: %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="648"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="650"/>
+        <source>Parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="649"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="651"/>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="720"/>
         <source>No alignment record (aligned/alignment.json) was found in the inspection folder.</source>
-        <translation type="unfinished"></translation>
+        <translation>Im Inspektionsordner wurde kein Ausrichtungsprotokoll (aligned/alignment.json) gefunden.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="733"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="742"/>
         <source>horizontal |Δx, Δy|</source>
-        <translation type="unfinished"></translation>
+        <translation>horizontal |Δx, Δy|</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="734"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="743"/>
         <source>vertical Δz</source>
-        <translation type="unfinished"></translation>
+        <translation>vertikal Δz</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="736"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="745"/>
         <source>residual RMS</source>
-        <translation type="unfinished"></translation>
+        <translation>RMS der Residuen</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="747"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="756"/>
         <source>depth below the collar (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>Teufe unter Rasenhängebank (m)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="757"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="766"/>
         <source>Drift correction along the shaft: translation</source>
-        <translation type="unfinished"></translation>
+        <translation>Driftkorrektur entlang des Schachts: Verschiebung</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="759"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="768"/>
         <source>correction (cm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Korrektur (cm)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="762"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="771"/>
         <source>Drift correction along the shaft: rotation</source>
-        <translation type="unfinished"></translation>
+        <translation>Driftkorrektur entlang des Schachts: Drehung</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="764"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="773"/>
         <source>rotation (°)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="769"/>
-        <source>Registration residual</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="769"/>
-        <source>RMS (mm)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="782"/>
-        <source>No decisions recorded: all are pending.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="787"/>
-        <source>By kind</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="788"/>
-        <source>By status</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="789"/>
-        <source>By severity</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="793"/>
-        <source>total</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="820"/>
-        <source>Detection limit</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="823"/>
-        <source>changes.json records no detection limit.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="826"/>
-        <source>Threshold used</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="828"/>
-        <source>(given)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="828"/>
-        <source>(computed: LoD95)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="544"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="830"/>
-        <source>LoD95</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="510"/>
-        <source>surveyed %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="512"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="716"/>
-        <source>1 frame</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="514"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="717"/>
-        <source>%1 frames</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="518"/>
-        <source>(directory not found)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="521"/>
-        <source>SHA-256 %1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="537"/>
-        <source>Voxel size</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="539"/>
-        <source>Truncation distance</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="541"/>
-        <source>Free-space band</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="543"/>
-        <source>Detection threshold</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="545"/>
-        <source>Smallest threshold</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="547"/>
-        <source>Registration error</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="548"/>
-        <source>measured</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="549"/>
-        <source>Smoothing window</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="551"/>
-        <source>Smallest change</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="554"/>
-        <source>False changes allowed per 100 m</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="556"/>
-        <source>Merge gap</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="558"/>
-        <source>Join gap</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="560"/>
-        <source>Search distance</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="562"/>
-        <source>Opening radius</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="564"/>
-        <source>Closing radius</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="566"/>
-        <source>Fewest observations</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="568"/>
-        <source>Weight ratio</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="570"/>
-        <source>Typical weight</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="572"/>
-        <source>Smallest one-sided area</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="594"/>
-        <source>automatic (%1)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="601"/>
-        <source>%1 m²</source>
-        <translation type="unfinished">%1 m²</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="603"/>
-        <source>1 voxel</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="603"/>
-        <source>%1 voxels</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="605"/>
-        <source>off</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="616"/>
-        <source>Detection parameters</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="617"/>
-        <source>As recorded in changes.json; the key of each is in small type.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="677"/>
-        <source>1 change is still pending: the examination is not complete.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="679"/>
-        <source>%1 changes are still pending: the examination is not complete.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="687"/>
-        <source>Reference survey</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="688"/>
-        <source>Current survey</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="695"/>
-        <source>Report made</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="708"/>
-        <source>Registration quality</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="719"/>
-        <source>The navigation of the current survey drifts along the shaft. Before the comparison, each of its %1 was registered to the reference survey and its pose corrected by a rigid transform (T_fix); %2 converged, %3 degenerate (the wall there did not constrain every direction). The correction reaches %4 and %5 at the bottom of the survey, %6 and %7 at most. Median residual RMS of the registration: %8.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="735"/>
-        <source>rotation angle of T_fix</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="738"/>
-        <source>degenerate or not converged</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="775"/>
-        <source>Summary</source>
-        <translation type="unfinished"></translation>
+        <translation>Drehung (°)</translation>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="778"/>
-        <source>No change was detected.</source>
-        <translation type="unfinished"></translation>
+        <source>Registration residual</source>
+        <translation>Residuum der Registrierung</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="779"/>
-        <source>1 change was detected.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/report/ReportPdf.cpp" line="778"/>
+        <source>RMS (mm)</source>
+        <translation>RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="780"/>
-        <source>%1 changes were detected.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/report/ReportPdf.cpp" line="791"/>
+        <source>No decisions recorded: all are pending.</source>
+        <translation>Keine Entscheidungen erfasst: alle sind offen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="831"/>
-        <source>%1 = 1.96 × (surface noise + registration)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/report/ReportPdf.cpp" line="796"/>
+        <source>By kind</source>
+        <translation>Nach Art</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="833"/>
-        <source>Surface noise</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/report/ReportPdf.cpp" line="797"/>
+        <source>By status</source>
+        <translation>Nach Status</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="834"/>
-        <source>%1 (robust sigma on %2 wall voxels where both surveys agree)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/report/ReportPdf.cpp" line="798"/>
+        <source>By severity</source>
+        <translation>Nach Schwere</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="802"/>
+        <source>total</source>
+        <translation>gesamt</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="829"/>
+        <source>Detection limit</source>
+        <translation>Nachweisgrenze</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="832"/>
+        <source>changes.json records no detection limit.</source>
+        <translation>changes.json enthält keine Nachweisgrenze.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="835"/>
+        <source>Threshold used</source>
+        <translation>Verwendete Schwelle</translation>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="837"/>
-        <source>Registration</source>
-        <translation type="unfinished"></translation>
+        <source>(given)</source>
+        <translation>(vorgegeben)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="838"/>
-        <source>%1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/report/ReportPdf.cpp" line="837"/>
+        <source>(computed: LoD95)</source>
+        <translation>(berechnet: LoD95)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="551"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="839"/>
+        <source>LoD95</source>
+        <translation>LoD95</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="517"/>
+        <source>surveyed %1</source>
+        <translation>gemessen am %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="519"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="725"/>
+        <source>1 frame</source>
+        <translation>1 Aufnahme</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="521"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="726"/>
+        <source>%1 frames</source>
+        <translation>%1 Aufnahmen</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="525"/>
+        <source>(directory not found)</source>
+        <translation>(Ordner nicht gefunden)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="528"/>
+        <source>SHA-256 %1</source>
+        <translation>SHA-256 %1</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="544"/>
+        <source>Voxel size</source>
+        <translation>Voxelgröße</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="546"/>
+        <source>Truncation distance</source>
+        <translation>Trunkierungsabstand</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="548"/>
+        <source>Free-space band</source>
+        <translation>Freiraumband</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="550"/>
+        <source>Detection threshold</source>
+        <translation>Erkennungsschwelle</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="552"/>
+        <source>Smallest threshold</source>
+        <translation>Kleinste Schwelle</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="554"/>
+        <source>Registration error</source>
+        <translation>Registrierfehler</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="27"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="555"/>
+        <source>measured</source>
+        <translation>gemessen</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="28"/>
+        <source>given</source>
+        <translation>vorgegeben</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="556"/>
+        <source>Smoothing window</source>
+        <translation>Glättungsfenster</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="558"/>
+        <source>Smallest change</source>
+        <translation>Kleinste Veränderung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="561"/>
+        <source>False changes allowed per 100 m</source>
+        <translation>Zulässige Fehlmeldungen je 100 m</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="563"/>
+        <source>Merge gap</source>
+        <translation>Verschmelzungsabstand</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="565"/>
+        <source>Join gap</source>
+        <translation>Zusammenführungsabstand</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="567"/>
+        <source>Search distance</source>
+        <translation>Suchabstand</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="569"/>
+        <source>Opening radius</source>
+        <translation>Öffnungsradius</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="571"/>
+        <source>Closing radius</source>
+        <translation>Schließungsradius</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="575"/>
+        <source>Weight ratio</source>
+        <translation>Gewichtsverhältnis</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="577"/>
+        <source>Typical weight</source>
+        <translation>Typisches Gewicht</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="579"/>
+        <source>Smallest one-sided area</source>
+        <translation>Kleinste einseitig erfasste Fläche</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="603"/>
+        <source>automatic (%1)</source>
+        <translation>automatisch (%1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="610"/>
+        <source>%1 m²</source>
+        <translation>%1 m²</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="612"/>
+        <source>1 voxel</source>
+        <translation>1 Voxel</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="612"/>
+        <source>%1 voxels</source>
+        <translation>%1 Voxel</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="614"/>
+        <source>off</source>
+        <translation>aus</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="625"/>
+        <source>Detection parameters</source>
+        <translation>Erkennungsparameter</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="626"/>
+        <source>As recorded in changes.json; the key of each is in small type.</source>
+        <translation>Wie in changes.json festgehalten; der Schlüssel steht jeweils klein darunter.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="686"/>
+        <source>1 change is still pending: the examination is not complete.</source>
+        <translation>1 Veränderung ist noch offen: Die Prüfung ist nicht abgeschlossen.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="688"/>
+        <source>%1 changes are still pending: the examination is not complete.</source>
+        <translation>%1 Veränderungen sind noch offen: Die Prüfung ist nicht abgeschlossen.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="696"/>
+        <source>Reference survey</source>
+        <translation>Referenzmessung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="697"/>
+        <source>Current survey</source>
+        <translation>Folgemessung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="704"/>
+        <source>Report made</source>
+        <translation>Bericht erstellt</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="717"/>
+        <source>Registration quality</source>
+        <translation>Güte der Registrierung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="728"/>
+        <source>The navigation of the current survey drifts along the shaft. Before the comparison, each of its %1 was registered to the reference survey and its pose corrected by a rigid transform (T_fix); %2 converged, %3 degenerate (the wall there did not constrain every direction). The correction reaches %4 and %5 at the bottom of the survey, %6 and %7 at most. Median residual RMS of the registration: %8.</source>
+        <translation>Die Navigation der Folgemessung driftet entlang des Schachts. Vor dem Vergleich wurde jede ihrer %1 auf die Referenzmessung registriert und ihre Pose durch eine starre Transformation (T_fix) korrigiert; %2 konvergiert, %3 degeneriert (die Schachtwand legte dort nicht jede Richtung fest). Die Korrektur erreicht %4 und %5 am unteren Ende der Messung, höchstens %6 und %7. Median des RMS der Residuen der Registrierung: %8.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="744"/>
+        <source>rotation angle of T_fix</source>
+        <translation>Drehwinkel von T_fix</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="747"/>
+        <source>degenerate or not converged</source>
+        <translation>degeneriert oder nicht konvergiert</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="784"/>
+        <source>Summary</source>
+        <translation>Zusammenfassung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="787"/>
+        <source>No change was detected.</source>
+        <translation>Es wurde keine Veränderung erkannt.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="788"/>
+        <source>1 change was detected.</source>
+        <translation>1 Veränderung wurde erkannt.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="789"/>
+        <source>%1 changes were detected.</source>
+        <translation>%1 Veränderungen wurden erkannt.</translation>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="840"/>
+        <source>%1 = 1.96 × (surface noise + registration)</source>
+        <translation>%1 = 1.96 × (Wandrauschen + Registrierung)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="842"/>
+        <source>Surface noise</source>
+        <translation>Wandrauschen</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="843"/>
+        <source>%1 (robust sigma on %2 wall voxels where both surveys agree)</source>
+        <translation>%1 (robustes Sigma aus %2 Wandvoxeln, in denen beide Messungen übereinstimmen)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="846"/>
+        <source>Registration</source>
+        <translation>Registrierung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="847"/>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="850"/>
         <source>Systematic offset</source>
-        <translation type="unfinished"></translation>
+        <translation>Systematischer Versatz</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="844"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="854"/>
         <source>False-alarm limit</source>
-        <translation type="unfinished"></translation>
+        <translation>Fehlalarmgrenze</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="845"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="855"/>
         <source>%1 L above the threshold (area × excess displacement), from the tail of %2 clusters; %3 turned away</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 L über der Schwelle (Fläche × Abweichung über der Schwelle), aus dem Verteilungsende von %2 Clustern; %3 abgewiesen</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="852"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="862"/>
+        <source>Sightings</source>
+        <translation>Erfassungen</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="863"/>
+        <source>voxels compared where each survey saw them %1 or more times (three quarters of the walls were seen %2 or more times by the reference, %3 or more by the current)</source>
+        <translation>verglichen wurden die Voxel, die jede Messung %1-mal oder öfter erfasst hat (drei Viertel der Wände hat die Referenzmessung %2-mal oder öfter erfasst, die Folgemessung %3-mal oder öfter)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="903"/>
         <source>Wall compared</source>
-        <translation type="unfinished"></translation>
+        <translation>Verglichene Wandfläche</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="860"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="911"/>
         <source>Changes smaller than the threshold cannot be told from noise and registration error, and are not reported.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="868"/>
-        <source>Findings</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="873"/>
-        <source>Depth below the collar; bearing clockwise from grid north about the shaft axis; size is the box&apos;s length × width on the wall, with the changed area under it; max is the 95th percentile of the wall&apos;s displacement.</source>
-        <translation type="unfinished"></translation>
+        <translation>Veränderungen unterhalb der Schwelle sind von Rauschen und Registrierfehler nicht zu unterscheiden und werden nicht gemeldet.</translation>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="919"/>
+        <source>Findings</source>
+        <translation>Befunde</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="924"/>
+        <source>Depth below the collar; bearing clockwise from grid north about the shaft axis; size is the box&apos;s length × width on the wall, with the changed area under it; max is the 95th percentile of the wall&apos;s displacement.</source>
+        <translation>Teufe unter Rasenhängebank; Azimut im Uhrzeigersinn ab Gitternord um die Schachtachse; Größe ist Länge × Breite des Hüllquaders auf der Schachtwand, darunter die veränderte Fläche; Max. ist das 95. Perzentil der Abweichung der Schachtwand.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="970"/>
         <source>The wall unrolled: bearing across (north at 0°, east at 90°), depth down, the current survey&apos;s displacement from the reference in colour (red: gain, blue: loss). Every change is outlined with its id, whatever its status.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die abgewickelte Schachtwand: Azimut waagerecht (Nord bei 0°, Ost bei 90°), Teufe nach unten, die Abweichung der Folgemessung von der Referenzmessung farbig (rot: Zuwachs, blau: Abtrag). Jede Veränderung ist mit ihrer Nummer umrandet, unabhängig von ihrem Status.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="926"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="977"/>
         <source>Location of the changes</source>
-        <translation type="unfinished"></translation>
+        <translation>Lage der Veränderungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="946"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="997"/>
         <source>Confirmed changes</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1025"/>
-        <source>%1 × %2 m on the wall, area %3 m², volume %4 m³</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1054"/>
-        <source>Cross-section at the change: reference wall black, current wall orange, an enlarged inset on the right</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1061"/>
-        <source>Developed view: the wall around the change unrolled</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1065"/>
-        <source>The same wall in an oblique view, the change&apos;s box outlined</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1072"/>
-        <source>Reference survey: the slice through the change</source>
-        <translation type="unfinished"></translation>
+        <translation>Bestätigte Veränderungen</translation>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="1076"/>
-        <source>Current survey (aligned): the same slice</source>
-        <translation type="unfinished"></translation>
+        <source>%1 × %2 m on the wall, area %3 m², volume %4 m³</source>
+        <translation>%1 × %2 m auf der Schachtwand, Fläche %3 m², Volumen %4 m³</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1087"/>
-        <source>Rejected changes</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/report/ReportPdf.cpp" line="1105"/>
+        <source>Cross-section at the change: reference wall black, current wall orange, an enlarged inset on the right</source>
+        <translation>Querschnitt an der Veränderung: Wand der Referenzmessung schwarz, der Folgemessung orange, rechts ein vergrößerter Ausschnitt</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1140"/>
-        <source>Sign-off</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/report/ReportPdf.cpp" line="1112"/>
+        <source>Developed view: the wall around the change unrolled</source>
+        <translation>Abwicklung: die Schachtwand um die Veränderung</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1169"/>
-        <source>SHA-256 over the campaigns&apos; manifests, changes.json, the parameters and the decisions. Run “shaftwatch report” on the project to check this report: it prints the project&apos;s fingerprint as it is now, and the same fingerprint means that this report matches the project.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/report/ReportPdf.cpp" line="1116"/>
+        <source>The same wall in an oblique view, the change&apos;s box outlined</source>
+        <translation>Dieselbe Wand in Schrägansicht, Hüllquader der Veränderung umrandet</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="870"/>
-        <source>No change above the detection limit was found.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="853"/>
-        <source>%1 m²; seen by the reference only %2 m², by the current only %3 m², by both too few times to compare %4 m²</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="880"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1090"/>
         <location filename="../ui/report/ReportPdf.cpp" line="1123"/>
-        <source>ID</source>
-        <translation type="unfinished">Nr.</translation>
+        <source>Reference survey: the slice through the change</source>
+        <translation>Referenzmessung: der Schnitt durch die Veränderung</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="881"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1091"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1127"/>
+        <source>Current survey (aligned): the same slice</source>
+        <translation>Folgemessung (ausgerichtet): derselbe Schnitt</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="1138"/>
+        <source>Rejected changes</source>
+        <translation>Verworfene Veränderungen</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="1191"/>
+        <source>Sign-off</source>
+        <translation>Unterzeichnung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="1220"/>
+        <source>SHA-256 over the campaigns&apos; manifests, changes.json, the parameters and the decisions. Run “shaftwatch report” on the project to check this report: it prints the project&apos;s fingerprint as it is now, and the same fingerprint means that this report matches the project.</source>
+        <translation>SHA-256 über die Manifeste der Messungen, changes.json, die Parameter und die Entscheidungen. Zur Prüfung dieses Berichts „shaftwatch report“ auf das Projekt anwenden: Es gibt den aktuellen Fingerabdruck des Projekts aus, und derselbe Fingerabdruck bedeutet, dass dieser Bericht zum Projekt passt.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="921"/>
+        <source>No change above the detection limit was found.</source>
+        <translation>Es wurde keine Veränderung über der Nachweisgrenze gefunden.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="904"/>
+        <source>%1 m²; seen by the reference only %2 m², by the current only %3 m², by both too few times to compare %4 m²</source>
+        <translation>%1 m²; nur von der Referenzmessung erfasst %2 m², nur von der Folgemessung %3 m², von beiden zu selten für einen Vergleich %4 m²</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="931"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1141"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1174"/>
+        <source>ID</source>
+        <translation>Nr.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="932"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1142"/>
         <source>Depth
 (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>Teufe
+(m)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="882"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1092"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="933"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1143"/>
         <source>Bearing
 (°)</source>
-        <translation type="unfinished"></translation>
+        <translation>Azimut
+(°)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="883"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1093"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1125"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="934"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1144"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1176"/>
         <source>Kind</source>
-        <translation type="unfinished">Art</translation>
+        <translation>Art</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="884"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="935"/>
         <source>Size (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>Größe (m)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="885"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1094"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="936"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1145"/>
         <source>Max
 (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Max.
+(mm)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="886"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1040"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="937"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1091"/>
         <source>Severity</source>
         <translation>Schwere</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="887"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1126"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="938"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1177"/>
         <source>Status</source>
-        <translation type="unfinished">Status</translation>
+        <translation>Status</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="888"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1041"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="939"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1092"/>
         <source>Action</source>
         <translation>Maßnahme</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="889"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1043"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1127"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="940"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1094"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1178"/>
         <source>Note</source>
-        <translation type="unfinished">Notiz</translation>
+        <translation>Notiz</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="893"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="944"/>
         <source>%1&#xa0;×&#xa0;%2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1&#xa0;×&#xa0;%2</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="895"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="946"/>
         <source>%1&#xa0;m²</source>
-        <translation type="unfinished">%1 m² {1&#xa0;?}</translation>
+        <translation>%1&#xa0;m²</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="907"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="958"/>
         <source>by %1</source>
-        <translation type="unfinished"></translation>
+        <translation>bis %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="948"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="999"/>
         <source>No change has been confirmed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Es wurde keine Veränderung bestätigt.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="949"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1000"/>
         <source>No decisions recorded: no change is confirmed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Keine Entscheidungen erfasst: Keine Veränderung ist bestätigt.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1016"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1067"/>
         <source>Change %1: %2 at %3 depth, bearing %4</source>
-        <translation type="unfinished"></translation>
+        <translation>Veränderung %1: %2 in %3 Teufe, Azimut %4</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1024"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1075"/>
         <source>Size</source>
-        <translation type="unfinished">Größe</translation>
+        <translation>Größe</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1028"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1079"/>
         <source>Displacement</source>
-        <translation type="unfinished">Abweichung</translation>
+        <translation>Abweichung</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1029"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1080"/>
         <source>max %1, mean %2</source>
-        <translation type="unfinished"></translation>
+        <translation>max. %1, im Mittel %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1032"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1083"/>
         <source>Score</source>
-        <translation type="unfinished">Signifikanz</translation>
+        <translation>Signifikanz</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1033"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1084"/>
         <source>Box centre</source>
-        <translation type="unfinished"></translation>
+        <translation>Mitte des Hüllquaders</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1034"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1085"/>
         <source>x %1, y %2, z %3 m</source>
-        <translation type="unfinished"></translation>
+        <translation>x %1, y %2, z %3 m</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1042"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1093"/>
         <source>Deadline</source>
         <translation>Frist</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1044"/>
-        <source>Decided</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="503"/>
-        <source>%1, %2</source>
-        <translation type="unfinished">%1: %2 {1,?}</translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1080"/>
-        <source>The volumes were not available: no developed view or oblique view of the wall around this change.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <location filename="../ui/report/ReportPdf.cpp" line="1095"/>
-        <source>Reason</source>
-        <translation type="unfinished"></translation>
+        <source>Decided</source>
+        <translation>Entschieden</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1096"/>
-        <source>Decided by</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/report/ReportPdf.cpp" line="510"/>
+        <source>%1, %2</source>
+        <translation>%1, %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1105"/>
-        <source>(no reason given)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1111"/>
-        <source>No change was rejected.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1116"/>
-        <source>Decisions without a change</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1117"/>
-        <source>These decisions of the project match no change of the inspection (the detection was re-run or its parameters changed). They are not counted above.</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1124"/>
-        <source>Depth (m)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1143"/>
-        <source>No decisions are recorded in an inspection folder: open it as a project, decide on every change, and make the report from the project to sign it.</source>
-        <translation type="unfinished"></translation>
+        <location filename="../ui/report/ReportPdf.cpp" line="1131"/>
+        <source>The volumes were not available: no developed view or oblique view of the wall around this change.</source>
+        <translation>Die Volumen waren nicht verfügbar: keine Abwicklung und keine Schrägansicht der Schachtwand um diese Veränderung.</translation>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="1146"/>
+        <source>Reason</source>
+        <translation>Begründung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="1147"/>
+        <source>Decided by</source>
+        <translation>Entschieden von</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="1156"/>
+        <source>(no reason given)</source>
+        <translation>(keine Begründung angegeben)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="1162"/>
+        <source>No change was rejected.</source>
+        <translation>Es wurde keine Veränderung verworfen.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="1167"/>
+        <source>Decisions without a change</source>
+        <translation>Entscheidungen ohne Veränderung</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="1168"/>
+        <source>These decisions of the project match no change of the inspection (the detection was re-run or its parameters changed). They are not counted above.</source>
+        <translation>Diese Entscheidungen des Projekts passen zu keiner Veränderung der Inspektion (die Erkennung wurde erneut ausgeführt oder ihre Parameter wurden geändert). Sie sind oben nicht mitgezählt.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="1175"/>
+        <source>Depth (m)</source>
+        <translation>Teufe (m)</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="1194"/>
+        <source>No decisions are recorded in an inspection folder: open it as a project, decide on every change, and make the report from the project to sign it.</source>
+        <translation>In einem Inspektionsordner werden keine Entscheidungen erfasst: Zum Unterzeichnen den Ordner als Projekt öffnen, über jede Veränderung entscheiden und den Bericht aus dem Projekt erstellen.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="1197"/>
         <source>I have examined the changes listed in this report. The decisions, actions and deadlines above are mine.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ich habe die in diesem Bericht aufgeführten Veränderungen geprüft. Die obigen Entscheidungen, Maßnahmen und Fristen stammen von mir.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1163"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1214"/>
         <source>Inspector (name)</source>
-        <translation type="unfinished"></translation>
+        <translation>Prüfer (Name)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1164"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1215"/>
         <source>Date</source>
-        <translation type="unfinished"></translation>
+        <translation>Datum</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1165"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1216"/>
         <source>Signature</source>
-        <translation type="unfinished"></translation>
+        <translation>Unterschrift</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1195"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1246"/>
         <source>Shaft inspection report: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Schachtprüfbericht: %1</translation>
     </message>
 </context>
 <context>
@@ -2959,7 +2972,7 @@ Volumen: %5 m³</translation>
         <translation>Abweichung (mm)</translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ShaftView.cpp" line="586"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="584"/>
         <source>No surface loaded</source>
         <translation>Keine Oberfläche geladen</translation>
     </message>
@@ -2980,23 +2993,23 @@ Volumen: %5 m³</translation>
     </message>
     <message>
         <location filename="../ui/view3d/ShaftView.cpp" line="352"/>
-        <location filename="../ui/view3d/ShaftView.cpp" line="545"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="543"/>
         <source>gain</source>
         <translation>Zuwachs</translation>
     </message>
     <message>
         <location filename="../ui/view3d/ShaftView.cpp" line="352"/>
-        <location filename="../ui/view3d/ShaftView.cpp" line="546"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="544"/>
         <source>loss</source>
         <translation>Abtrag</translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ShaftView.cpp" line="584"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="582"/>
         <source>Preparing the 3D surface...</source>
         <translation>3D-Oberfläche wird vorbereitet...</translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ShaftView.cpp" line="786"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="784"/>
         <source>Slice %1 m</source>
         <translation>Schnitt %1 m</translation>
     </message>
@@ -3252,7 +3265,7 @@ Volumen: %5 m³</translation>
 <context>
     <name>sw::ui::Translation</name>
     <message>
-        <location filename="../ui/settings/Translation.cpp" line="91"/>
+        <location filename="../ui/settings/Translation.cpp" line="101"/>
         <source>No Qt translation for %1 in %2: standard dialogs stay English (install the package qt6-translations-l10n).</source>
         <translation>Keine Qt-Übersetzung für %1 in %2: Standarddialoge bleiben englisch (Paket qt6-translations-l10n installieren).</translation>
     </message>

@@ -152,56 +152,6 @@
     </message>
 </context>
 <context>
-    <name>sw::ui</name>
-    <message>
-        <location filename="../ui/report/ReportFigures.cpp" line="97"/>
-        <source>loss</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportFigures.cpp" line="97"/>
-        <source>gain</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportFigures.cpp" line="103"/>
-        <location filename="../ui/report/ReportFigures.cpp" line="522"/>
-        <source>%1 mm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportFigures.cpp" line="366"/>
-        <source>bearing (°)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportFigures.cpp" line="368"/>
-        <source>depth (m)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportFigures.cpp" line="521"/>
-        <source>%1 cm</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportFigures.cpp" line="527"/>
-        <location filename="../ui/report/ReportFigures.cpp" line="591"/>
-        <source> m</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportFigures.cpp" line="610"/>
-        <source>Seen from the shaft; relief exaggerated ×%1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportFigures.cpp" line="612"/>
-        <source>Seen from the shaft; relief to scale</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
     <name>sw::ui::AppSettings</name>
     <message>
         <location filename="../ui/settings/AppSettings.cpp" line="86"/>
@@ -1209,7 +1159,7 @@ Volume: %5 m³</source>
 <context>
     <name>sw::ui::MainWindow</name>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="84"/>
+        <location filename="../ui/MainWindow.cpp" line="85"/>
         <source>%1 (%n frame(s))</source>
         <translation>
             <numerusform>%1 (%n frame)</numerusform>
@@ -1424,310 +1374,323 @@ Volume: %5 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="292"/>
+        <location filename="../ui/MainWindow.cpp" line="303"/>
         <source>Slices</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="293"/>
+        <location filename="../ui/MainWindow.cpp" line="304"/>
         <source>Developed view</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="294"/>
+        <location filename="../ui/MainWindow.cpp" line="305"/>
         <source>Changes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="295"/>
+        <location filename="../ui/MainWindow.cpp" line="306"/>
         <source>Log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="296"/>
+        <location filename="../ui/MainWindow.cpp" line="307"/>
         <source>&amp;File</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="297"/>
+        <location filename="../ui/MainWindow.cpp" line="308"/>
         <source>Open &amp;recent</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="298"/>
+        <location filename="../ui/MainWindow.cpp" line="309"/>
         <source>&amp;Edit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="299"/>
+        <location filename="../ui/MainWindow.cpp" line="310"/>
         <source>&amp;View</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="300"/>
+        <location filename="../ui/MainWindow.cpp" line="311"/>
         <source>&amp;Inspection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="301"/>
+        <location filename="../ui/MainWindow.cpp" line="312"/>
         <source>&amp;Help</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="302"/>
+        <location filename="../ui/MainWindow.cpp" line="313"/>
         <source>Open &amp;reference campaign...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="303"/>
+        <location filename="../ui/MainWindow.cpp" line="314"/>
         <source>The earlier campaign: the shaft as it was</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="304"/>
+        <location filename="../ui/MainWindow.cpp" line="315"/>
         <source>Open &amp;current campaign...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="305"/>
+        <location filename="../ui/MainWindow.cpp" line="316"/>
         <source>The later campaign, compared with the reference</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="306"/>
+        <location filename="../ui/MainWindow.cpp" line="317"/>
         <source>Open &amp;inspection results...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="307"/>
+        <location filename="../ui/MainWindow.cpp" line="318"/>
         <source>A folder written by an earlier inspection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="308"/>
+        <location filename="../ui/MainWindow.cpp" line="319"/>
         <source>&amp;Run inspection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="309"/>
+        <location filename="../ui/MainWindow.cpp" line="320"/>
         <source>Fuse, align and compare the two campaigns (F5)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="310"/>
+        <location filename="../ui/MainWindow.cpp" line="321"/>
         <source>&amp;Cancel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="311"/>
+        <location filename="../ui/MainWindow.cpp" line="322"/>
         <source>&amp;Settings...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="312"/>
+        <location filename="../ui/MainWindow.cpp" line="323"/>
         <source>&amp;Quit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="313"/>
+        <location filename="../ui/MainWindow.cpp" line="324"/>
         <source>&amp;Undo decision</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="314"/>
+        <location filename="../ui/MainWindow.cpp" line="325"/>
         <source>&amp;Redo decision</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="315"/>
+        <location filename="../ui/MainWindow.cpp" line="326"/>
         <source>&amp;Fit all</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="316"/>
+        <location filename="../ui/MainWindow.cpp" line="327"/>
         <source>Look &amp;down the shaft</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="317"/>
+        <location filename="../ui/MainWindow.cpp" line="328"/>
         <source>Look at the &amp;selection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="318"/>
+        <location filename="../ui/MainWindow.cpp" line="329"/>
         <source>&amp;About ShaftWatch</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="334"/>
+        <location filename="../ui/MainWindow.cpp" line="345"/>
         <source>Opened the %1 campaign %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="335"/>
+        <location filename="../ui/MainWindow.cpp" line="346"/>
         <source>reference</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="335"/>
+        <location filename="../ui/MainWindow.cpp" line="346"/>
         <source>current</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="343"/>
+        <location filename="../ui/MainWindow.cpp" line="354"/>
         <source>Opening the campaign</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="350"/>
+        <location filename="../ui/MainWindow.cpp" line="361"/>
         <source>Reference campaign</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="350"/>
+        <location filename="../ui/MainWindow.cpp" line="361"/>
         <source>Current campaign</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="355"/>
+        <location filename="../ui/MainWindow.cpp" line="366"/>
         <source>Inspection results</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="379"/>
+        <location filename="../ui/MainWindow.cpp" line="390"/>
         <source>Run inspection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="380"/>
+        <location filename="../ui/MainWindow.cpp" line="391"/>
         <source>Open a reference and a current campaign first.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="389"/>
+        <location filename="../ui/MainWindow.cpp" line="400"/>
         <source>Inspection results go to %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="393"/>
+        <location filename="../ui/MainWindow.cpp" line="404"/>
         <source>Running the inspection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="401"/>
+        <location filename="../ui/MainWindow.cpp" line="412"/>
         <source>Loading the results</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="408"/>
+        <location filename="../ui/MainWindow.cpp" line="419"/>
         <source>Loading the inspection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="455"/>
+        <location filename="../ui/MainWindow.cpp" line="469"/>
         <source>Opening the change list</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="463"/>
+        <location filename="../ui/MainWindow.cpp" line="476"/>
+        <source>Dismissed by the check against the campaigns&apos; points: a %1 at %2 m, bearing %3°, %4 mm in the volumes but %5 mm in the points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/MainWindow.cpp" line="487"/>
         <source>The developed view needs both volumes of a finished inspection.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="563"/>
+        <location filename="../ui/MainWindow.cpp" line="587"/>
         <source>About ShaftWatch</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="564"/>
+        <location filename="../ui/MainWindow.cpp" line="588"/>
         <source>&lt;h3&gt;ShaftWatch %1&lt;/h3&gt;&lt;p&gt;Change detection in vertical mine shafts: two measurement campaigns are fused into truncated signed distance volumes, the later one is aligned to the earlier one, and the shaft wall is compared slice by slice.&lt;/p&gt;</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="580"/>
-        <location filename="../ui/MainWindow.cpp" line="650"/>
+        <location filename="../ui/MainWindow.cpp" line="604"/>
+        <location filename="../ui/MainWindow.cpp" line="674"/>
         <location filename="../ui/MainWindowProject.cpp" line="166"/>
         <location filename="../ui/MainWindowProject.cpp" line="167"/>
         <source>Open project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="597"/>
-        <location filename="../ui/MainWindow.cpp" line="607"/>
+        <location filename="../ui/MainWindow.cpp" line="621"/>
+        <location filename="../ui/MainWindow.cpp" line="631"/>
         <source>Quit ShaftWatch</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="598"/>
+        <location filename="../ui/MainWindow.cpp" line="622"/>
         <source>%1 is still running. Cancel it and quit? Steps already finished are kept and are not redone next time.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="633"/>
+        <location filename="../ui/MainWindow.cpp" line="657"/>
         <source>Project %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="635"/>
-        <location filename="../ui/MainWindow.cpp" line="677"/>
+        <location filename="../ui/MainWindow.cpp" line="659"/>
+        <location filename="../ui/MainWindow.cpp" line="701"/>
         <source>Inspection %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="637"/>
+        <location filename="../ui/MainWindow.cpp" line="661"/>
         <source>%1 and %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="680"/>
+        <location filename="../ui/MainWindow.cpp" line="704"/>
         <source>Reference: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="682"/>
+        <location filename="../ui/MainWindow.cpp" line="706"/>
         <source>shaft %1 m to %2 m (%3 m)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="685"/>
+        <location filename="../ui/MainWindow.cpp" line="709"/>
         <source>No reference</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="688"/>
+        <location filename="../ui/MainWindow.cpp" line="712"/>
         <source>Current: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="690"/>
+        <location filename="../ui/MainWindow.cpp" line="714"/>
         <source>no current</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="693"/>
+        <location filename="../ui/MainWindow.cpp" line="717"/>
         <source>voxel %1 mm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="695"/>
+        <location filename="../ui/MainWindow.cpp" line="719"/>
         <source>volume %1 m to %2 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="698"/>
+        <location filename="../ui/MainWindow.cpp" line="723"/>
         <source>%n change(s)</source>
         <translation>
             <numerusform>%n change</numerusform>
             <numerusform>%n changes</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <location filename="../ui/MainWindow.cpp" line="726"/>
+        <source>%n dismissed by the campaigns&apos; points</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="700"/>
+        <location filename="../ui/MainWindow.cpp" line="729"/>
         <source>not compared yet</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="702"/>
+        <location filename="../ui/MainWindow.cpp" line="731"/>
         <source>voxel %1 mm (settings)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1788,870 +1751,952 @@ Volume: %5 m³</source>
 <context>
     <name>sw::ui::ReportPdf</name>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="378"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="385"/>
         <source>Page %1 of %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="376"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="383"/>
         <source>Fingerprint %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="413"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="420"/>
         <source>ShaftWatch inspection report</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="415"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="422"/>
         <source>Inspection report</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="460"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="467"/>
         <source>%1 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="463"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="599"/>
+        <location filename="../ui/report/ReportFigures.cpp" line="100"/>
+        <location filename="../ui/report/ReportFigures.cpp" line="519"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="470"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="608"/>
         <source>%1 mm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="466"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="473"/>
         <source>%1°</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="469"/>
+        <location filename="../ui/report/ReportFigures.cpp" line="94"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="476"/>
         <source>gain</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="469"/>
+        <location filename="../ui/report/ReportFigures.cpp" line="94"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="476"/>
         <source>loss</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="474"/>
+        <location filename="../ui/report/ReportFigures.cpp" line="363"/>
+        <source>bearing (°)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportFigures.cpp" line="365"/>
+        <source>depth (m)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportFigures.cpp" line="518"/>
+        <source>%1 cm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportFigures.cpp" line="524"/>
+        <location filename="../ui/report/ReportFigures.cpp" line="588"/>
+        <source> m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportFigures.cpp" line="608"/>
+        <source>Seen from the shaft; relief exaggerated ×%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportFigures.cpp" line="610"/>
+        <source>Seen from the shaft; relief to scale</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="481"/>
         <source>confirmed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="476"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="483"/>
         <source>rejected</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="480"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="487"/>
         <source>pending</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="485"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="492"/>
         <source>low</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="487"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="494"/>
         <source>medium</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="489"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="496"/>
         <source>high</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="491"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="498"/>
         <source>critical</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="495"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="502"/>
         <source>not assessed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="508"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="515"/>
         <source>(unnamed)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="584"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="573"/>
+        <source>Fewest observations, at most</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="593"/>
         <source>automatic</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="585"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="594"/>
         <source>yes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="585"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="594"/>
         <source>no</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="657"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="666"/>
         <source>SHAFT INSPECTION REPORT</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="662"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="671"/>
         <source>Unnamed site</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="665"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="674"/>
         <source>Change detection between two surveys of the shaft wall</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="667"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="676"/>
         <source>Survey of %1 compared with the survey of %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="672"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="681"/>
         <source>Made from an inspection folder, not a project: no decisions are recorded, so every change is pending. This report lists what was detected; it is not a record of an examination and has no sign-off.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="683"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="692"/>
         <source>Mine</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="684"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="693"/>
         <source>Shaft</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="685"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="694"/>
         <source>Compartment</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="686"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="695"/>
         <source>Inspector</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="689"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="698"/>
         <source>Project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="689"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="698"/>
         <source>Inspection folder</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="692"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="701"/>
         <source>Software</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="693"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1196"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="702"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1247"/>
         <source>ShaftWatch %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="698"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1167"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="707"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1218"/>
         <source>Fingerprint</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="702"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="711"/>
         <source>Warning: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="639"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="641"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="648"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="650"/>
         <source>Parameter</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="640"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="642"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="649"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="651"/>
         <source>Value</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="711"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="720"/>
         <source>No alignment record (aligned/alignment.json) was found in the inspection folder.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="733"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="742"/>
         <source>horizontal |Δx, Δy|</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="734"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="743"/>
         <source>vertical Δz</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="736"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="745"/>
         <source>residual RMS</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="747"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="756"/>
         <source>depth below the collar (m)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="757"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="766"/>
         <source>Drift correction along the shaft: translation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="759"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="768"/>
         <source>correction (cm)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="762"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="771"/>
         <source>Drift correction along the shaft: rotation</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="764"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="773"/>
         <source>rotation (°)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="769"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="778"/>
         <source>Registration residual</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="769"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="778"/>
         <source>RMS (mm)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="782"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="791"/>
         <source>No decisions recorded: all are pending.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="787"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="796"/>
         <source>By kind</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="788"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="797"/>
         <source>By status</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="789"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="798"/>
         <source>By severity</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="793"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="802"/>
         <source>total</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="820"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="829"/>
         <source>Detection limit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="823"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="832"/>
         <source>changes.json records no detection limit.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="826"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="835"/>
         <source>Threshold used</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="828"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="837"/>
         <source>(given)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="828"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="837"/>
         <source>(computed: LoD95)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="544"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="830"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="551"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="839"/>
         <source>LoD95</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="510"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="517"/>
         <source>surveyed %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="512"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="716"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="519"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="725"/>
         <source>1 frame</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="514"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="717"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="521"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="726"/>
         <source>%1 frames</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="518"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="525"/>
         <source>(directory not found)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="521"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="528"/>
         <source>SHA-256 %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="537"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="544"/>
         <source>Voxel size</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="539"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="546"/>
         <source>Truncation distance</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="541"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="548"/>
         <source>Free-space band</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="543"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="550"/>
         <source>Detection threshold</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="545"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="552"/>
         <source>Smallest threshold</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="547"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="554"/>
         <source>Registration error</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="548"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="27"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="555"/>
         <source>measured</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="549"/>
-        <source>Smoothing window</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="551"/>
-        <source>Smallest change</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="554"/>
-        <source>False changes allowed per 100 m</source>
+        <location filename="../ui/report/ReportPdf.cpp" line="28"/>
+        <source>given</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="556"/>
-        <source>Merge gap</source>
+        <source>Smoothing window</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="558"/>
+        <source>Smallest change</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="561"/>
+        <source>False changes allowed per 100 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="563"/>
+        <source>Merge gap</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="565"/>
         <source>Join gap</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="560"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="567"/>
         <source>Search distance</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="562"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="569"/>
         <source>Opening radius</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="564"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="571"/>
         <source>Closing radius</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="566"/>
-        <source>Fewest observations</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="568"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="575"/>
         <source>Weight ratio</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="570"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="577"/>
         <source>Typical weight</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="572"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="579"/>
         <source>Smallest one-sided area</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="594"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="581"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="899"/>
+        <source>Checked against the points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="603"/>
         <source>automatic (%1)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="601"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="610"/>
         <source>%1 m²</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="603"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="612"/>
         <source>1 voxel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="603"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="612"/>
         <source>%1 voxels</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="605"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="614"/>
         <source>off</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="616"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="625"/>
         <source>Detection parameters</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="617"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="626"/>
         <source>As recorded in changes.json; the key of each is in small type.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="677"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="686"/>
         <source>1 change is still pending: the examination is not complete.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="679"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="688"/>
         <source>%1 changes are still pending: the examination is not complete.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="687"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="696"/>
         <source>Reference survey</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="688"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="697"/>
         <source>Current survey</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="695"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="704"/>
         <source>Report made</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="708"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="717"/>
         <source>Registration quality</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="719"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="728"/>
         <source>The navigation of the current survey drifts along the shaft. Before the comparison, each of its %1 was registered to the reference survey and its pose corrected by a rigid transform (T_fix); %2 converged, %3 degenerate (the wall there did not constrain every direction). The correction reaches %4 and %5 at the bottom of the survey, %6 and %7 at most. Median residual RMS of the registration: %8.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="735"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="744"/>
         <source>rotation angle of T_fix</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="738"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="747"/>
         <source>degenerate or not converged</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="775"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="784"/>
         <source>Summary</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="778"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="787"/>
         <source>No change was detected.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="779"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="788"/>
         <source>1 change was detected.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="780"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="789"/>
         <source>%1 changes were detected.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="831"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="840"/>
         <source>%1 = 1.96 × (surface noise + registration)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="833"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="842"/>
         <source>Surface noise</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="834"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="843"/>
         <source>%1 (robust sigma on %2 wall voxels where both surveys agree)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="837"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="846"/>
         <source>Registration</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="838"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="847"/>
         <source>%1 (%2)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="840"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="850"/>
         <source>Systematic offset</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="844"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="854"/>
         <source>False-alarm limit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="845"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="855"/>
         <source>%1 L above the threshold (area × excess displacement), from the tail of %2 clusters; %3 turned away</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="852"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="862"/>
+        <source>Sightings</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="863"/>
+        <source>voxels compared where each survey saw them %1 or more times (three quarters of the walls were seen %2 or more times by the reference, %3 or more by the current)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="874"/>
+        <source>every change stands out of both surveys&apos; own points by the threshold or more</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="882"/>
+        <source>%1 more in changes.json</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="886"/>
+        <source>%1 at %2 m (%3 in the volumes, %4 in the points)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="892"/>
+        <source>1 change of the volumes dismissed, which the surveys&apos; own points do not show: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="894"/>
+        <source>%1 changes of the volumes dismissed, which the surveys&apos; own points do not show: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="903"/>
         <source>Wall compared</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="860"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="911"/>
         <source>Changes smaller than the threshold cannot be told from noise and registration error, and are not reported.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="868"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="919"/>
         <source>Findings</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="873"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="924"/>
         <source>Depth below the collar; bearing clockwise from grid north about the shaft axis; size is the box&apos;s length × width on the wall, with the changed area under it; max is the 95th percentile of the wall&apos;s displacement.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="919"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="970"/>
         <source>The wall unrolled: bearing across (north at 0°, east at 90°), depth down, the current survey&apos;s displacement from the reference in colour (red: gain, blue: loss). Every change is outlined with its id, whatever its status.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="926"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="977"/>
         <source>Location of the changes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="946"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="997"/>
         <source>Confirmed changes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1025"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1076"/>
         <source>%1 × %2 m on the wall, area %3 m², volume %4 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1054"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1105"/>
         <source>Cross-section at the change: reference wall black, current wall orange, an enlarged inset on the right</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1061"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1112"/>
         <source>Developed view: the wall around the change unrolled</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1065"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1116"/>
         <source>The same wall in an oblique view, the change&apos;s box outlined</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1072"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1123"/>
         <source>Reference survey: the slice through the change</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1076"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1127"/>
         <source>Current survey (aligned): the same slice</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1087"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1138"/>
         <source>Rejected changes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1140"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1191"/>
         <source>Sign-off</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1169"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1220"/>
         <source>SHA-256 over the campaigns&apos; manifests, changes.json, the parameters and the decisions. Run “shaftwatch report” on the project to check this report: it prints the project&apos;s fingerprint as it is now, and the same fingerprint means that this report matches the project.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="870"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="921"/>
         <source>No change above the detection limit was found.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="853"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="904"/>
         <source>%1 m²; seen by the reference only %2 m², by the current only %3 m², by both too few times to compare %4 m²</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="880"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1090"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1123"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="931"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1141"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1174"/>
         <source>ID</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="881"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1091"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="932"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1142"/>
         <source>Depth
 (m)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="882"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1092"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="933"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1143"/>
         <source>Bearing
 (°)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="883"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1093"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1125"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="934"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1144"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1176"/>
         <source>Kind</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="884"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="935"/>
         <source>Size (m)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="885"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1094"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="936"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1145"/>
         <source>Max
 (mm)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="886"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1040"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="937"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1091"/>
         <source>Severity</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="887"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1126"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="938"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1177"/>
         <source>Status</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="888"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1041"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="939"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1092"/>
         <source>Action</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="889"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1043"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1127"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="940"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1094"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1178"/>
         <source>Note</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="893"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="944"/>
         <source>%1&#xa0;×&#xa0;%2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="895"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="946"/>
         <source>%1&#xa0;m²</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="907"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="958"/>
         <source>by %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="948"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="999"/>
         <source>No change has been confirmed.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="949"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1000"/>
         <source>No decisions recorded: no change is confirmed.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1016"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1067"/>
         <source>Change %1: %2 at %3 depth, bearing %4</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1024"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1075"/>
         <source>Size</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1028"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1079"/>
         <source>Displacement</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1029"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1080"/>
         <source>max %1, mean %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1032"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1083"/>
         <source>Score</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1033"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1084"/>
         <source>Box centre</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1034"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1085"/>
         <source>x %1, y %2, z %3 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1042"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1093"/>
         <source>Deadline</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1044"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1095"/>
         <source>Decided</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="503"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="510"/>
         <source>%1, %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1080"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1131"/>
         <source>The volumes were not available: no developed view or oblique view of the wall around this change.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1095"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1146"/>
         <source>Reason</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1096"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1147"/>
         <source>Decided by</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1105"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1156"/>
         <source>(no reason given)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1111"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1162"/>
         <source>No change was rejected.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1116"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1167"/>
         <source>Decisions without a change</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1117"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1168"/>
         <source>These decisions of the project match no change of the inspection (the detection was re-run or its parameters changed). They are not counted above.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1124"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1175"/>
         <source>Depth (m)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1143"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1194"/>
         <source>No decisions are recorded in an inspection folder: open it as a project, decide on every change, and make the report from the project to sign it.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1146"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1197"/>
         <source>I have examined the changes listed in this report. The decisions, actions and deadlines above are mine.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1163"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1214"/>
         <source>Inspector (name)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1164"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1215"/>
         <source>Date</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1165"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1216"/>
         <source>Signature</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1195"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1246"/>
         <source>Shaft inspection report: %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2922,7 +2967,7 @@ Volume: %5 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ShaftView.cpp" line="586"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="584"/>
         <source>No surface loaded</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2943,23 +2988,23 @@ Volume: %5 m³</source>
     </message>
     <message>
         <location filename="../ui/view3d/ShaftView.cpp" line="352"/>
-        <location filename="../ui/view3d/ShaftView.cpp" line="545"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="543"/>
         <source>gain</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
         <location filename="../ui/view3d/ShaftView.cpp" line="352"/>
-        <location filename="../ui/view3d/ShaftView.cpp" line="546"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="544"/>
         <source>loss</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ShaftView.cpp" line="584"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="582"/>
         <source>Preparing the 3D surface...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ShaftView.cpp" line="786"/>
+        <location filename="../ui/view3d/ShaftView.cpp" line="784"/>
         <source>Slice %1 m</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3215,7 +3260,7 @@ Volume: %5 m³</source>
 <context>
     <name>sw::ui::Translation</name>
     <message>
-        <location filename="../ui/settings/Translation.cpp" line="91"/>
+        <location filename="../ui/settings/Translation.cpp" line="101"/>
         <source>No Qt translation for %1 in %2: standard dialogs stay English (install the package qt6-translations-l10n).</source>
         <translation type="unfinished"></translation>
     </message>

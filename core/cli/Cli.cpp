@@ -55,7 +55,8 @@ const std::vector<Command>& commands() {
        "fuse, align, fuse and compare; resumes in DIR", &runInspect, ""},
       // Needs Qt for the PDF: main() supplies it when built with the GUI (ui/report).
       {"report",
-       "report PROJECT_OR_DIR --out report.pdf [--csv findings.csv] [--json findings.json]",
+       "report PROJECT_OR_DIR --out report.pdf [--csv findings.csv] [--json findings.json]\n"
+       "                   [--language en|de]",
        "write the inspection report", nullptr, "a build with the GUI (Qt)"},
   };
   return table;

@@ -128,5 +128,50 @@ TEST(ReportCli, AFolderReportWithNoDisplayAndReproducibleExports) {
   EXPECT_TRUE(contains(json[0], "\"decisions_recorded\": false")) << json[0];
 }
 
+TEST(ReportCli, AnUnknownLanguageIsAUsageError) {
+  if (!reportAvailable()) GTEST_SKIP() << "built without the GUI";
+  test::TempDir tmp;
+  writeInspection(tmp / "inspection");
+  const CommandResult r = report((tmp / "inspection").string() + " --out " +
+                                 (tmp / "r.pdf").string() + " --language xx");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(contains(r.err, "--language")) << r.err;
+  EXPECT_TRUE(contains(r.err, "\"xx\"")) << r.err;
+  EXPECT_TRUE(contains(r.err, "de")) << r.err;
+  EXPECT_FALSE(fs::exists(tmp / "r.pdf"));
+}
+
+// The same report in English and German: the texts change, the figures and the fingerprint do
+// not (it is made from the data, not from the words).
+TEST(ReportCli, TheReportInGermanHasTheSameFingerprint) {
+  if (!reportAvailable()) GTEST_SKIP() << "built without the GUI";
+  test::TempDir tmp;
+  writeInspection(tmp / "inspection");
+  std::string fingerprint[2], text[2];
+  const char* languages[2] = {"en", "de"};
+  for (int k = 0; k < 2; ++k) {
+    const fs::path pdf = tmp / (std::string("r_") + languages[k] + ".pdf");
+    const CommandResult r = report((tmp / "inspection").string() + " --out " + pdf.string() +
+                                   " --language " + languages[k]);
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.out, m, std::regex("fingerprint: ([0-9a-f]{64})\n"))) << r.out;
+    fingerprint[k] = m[1];
+    const CommandResult t = runCommand("pdftotext -layout " + pdf.string() + " -");
+    ASSERT_EQ(t.status, 0) << t.err;
+    text[k] = t.out;
+  }
+  EXPECT_EQ(fingerprint[0], fingerprint[1]);
+  EXPECT_TRUE(contains(text[0], "Detection limit")) << text[0];
+  EXPECT_TRUE(contains(text[0], "Page 1 of")) << text[0];
+  EXPECT_TRUE(contains(text[1], "Nachweisgrenze")) << text[1];
+  EXPECT_TRUE(contains(text[1], "Seite 1 von")) << text[1];
+  EXPECT_FALSE(contains(text[1], "Detection limit")) << text[1];
+  EXPECT_FALSE(contains(text[1], "Page 1 of")) << text[1];
+  // The figures are the same: the depth of the first change, with its decimal point.
+  EXPECT_TRUE(contains(text[0], "3.25")) << text[0];
+  EXPECT_TRUE(contains(text[1], "3.25")) << text[1];
+}
+
 }  // namespace
 }  // namespace sw

@@ -19,6 +19,7 @@
 #include "core/project/ProjectFile.h"
 #include "core/util/Error.h"
 #include "ui/report/ReportExport.h"
+#include "ui/settings/Translation.h"
 
 namespace sw::ui {
 namespace fs = std::filesystem;
@@ -65,17 +66,25 @@ int runReportCommand(const std::vector<std::string>& args, Progress& progress) {
   const cli::Args a(args,
                     {{"--out", "PDF", "the report to write"},
                      {"--csv", "CSV", "also write the findings as CSV"},
-                     {"--json", "JSON", "also write the findings as JSON"}},
+                     {"--json", "JSON", "also write the findings as JSON"},
+                     {"--language", "CODE", "the report's language: en (the default) or de"}},
                     1, 1);
   const fs::path out = a.required("--out");
   cli::checkOutputFile("--out", out);
   const std::optional<std::string> csv = a.value("--csv"), json = a.value("--json");
+  const std::string language = a.value("--language").value_or("en");
+  const QStringList languages = availableLanguages();
+  if (language != "en" && !languages.contains(QString::fromStdString(language)))
+    throw UsageError("--language: no translation for \"" + language +
+                     "\" (available: " + languages.join(QStringLiteral(", ")).toStdString() + ")");
   if (csv) cli::checkOutputFile("--csv", *csv);
   if (json) cli::checkOutputFile("--json", *json);
 
   progress.update("report: reading the inspection", 0);
   const ReportData data = loadReportData(a.positional()[0]);
   const auto app = ensureGuiApplication();
+  if (language != "en")
+    installTextTranslation(*QCoreApplication::instance(), QString::fromStdString(language));
   ReportExportRequest request;
   request.pdf = out;
   if (csv) request.csv = *csv;

@@ -12,13 +12,10 @@
 
 #include "core/change/DevelopedView.h"
 #include "ui/ChangeKindColour.h"
+#include "ui/report/ReportPdf.h"  // the figures' texts are the report's (ReportPdf::tr)
 
 namespace sw::ui {
 namespace {
-
-QString tr(const char* text) {
-  return QCoreApplication::translate("sw::ui::ReportPdf", text);
-}
 
 const QColor kInk(40, 40, 40);
 const QColor kMuted(100, 100, 100);
@@ -94,13 +91,13 @@ void drawColourBar(QPainter& p, const QRectF& r, double range_m, const QLocale& 
   p.setPen(QPen(kInk, 1));
   p.setBrush(Qt::NoBrush);
   p.drawRect(bar);
-  const QString loss = tr("loss"), gain = tr("gain");
+  const QString loss = ReportPdf::tr("loss"), gain = ReportPdf::tr("gain");
   p.drawText(QPointF(bar.left(), r.top() + fm.ascent()), loss);
   p.drawText(QPointF(bar.right() - fm.horizontalAdvance(gain), r.top() + fm.ascent()), gain);
   const double y = bar.bottom() + 3 + fm.ascent();
   const int mm = static_cast<int>(std::lround(range_m * 1000));
   const QString left = signedNumber(locale, -mm, 0);
-  const QString right = tr("%1 mm").arg(signedNumber(locale, mm, 0, true));
+  const QString right = ReportPdf::tr("%1 mm").arg(signedNumber(locale, mm, 0, true));
   p.drawText(QPointF(bar.left(), y), left);
   const QString mid = QStringLiteral("0");
   p.drawText(QPointF(bar.center().x() - fm.horizontalAdvance(mid) / 2, y), mid);
@@ -363,9 +360,9 @@ QImage renderDevelopedCrop(const ChangePatch& patch, const DetectedChange& chang
     p.drawText(QPointF(q.x() - tick - 3 - fm.horizontalAdvance(s), q.y() + fm.ascent() / 2.5), s);
   }
   const double title_y = data.bottom() + tick + 3 + fm.height() + 2;
-  drawTextBelow(p, fm, QPointF(data.center().x(), title_y), tr("bearing (°)"));
+  drawTextBelow(p, fm, QPointF(data.center().x(), title_y), ReportPdf::tr("bearing (°)"));
   p.save();
-  const QString depth_title = tr("depth (m)");
+  const QString depth_title = ReportPdf::tr("depth (m)");
   p.translate(data.left() - tick - 6 - depth_w - fm.descent(),
               data.center().y() + fm.horizontalAdvance(depth_title) / 2);
   p.rotate(-90);
@@ -517,14 +514,14 @@ QImage renderObliqueView(const ChangePatch& patch, const DetectedChange& change,
   const QFont font = pictureFont(size);
   p.setFont(font);
   const QFontMetricsF fm(font);
-  const QString relief_text = relief_m >= 0.01
-                                  ? tr("%1 cm").arg(locale.toString(relief_m * 100, 'f', 0))
-                                  : tr("%1 mm").arg(locale.toString(relief_m * 1000, 'f', 0));
+  const QString relief_text =
+      relief_m >= 0.01 ? ReportPdf::tr("%1 cm").arg(locale.toString(relief_m * 100, 'f', 0))
+                       : ReportPdf::tr("%1 mm").arg(locale.toString(relief_m * 1000, 'f', 0));
   const double caption_h = 2 * fm.height() + 6;
   // Room for the bearing labels below the window, the depth labels right of it and the relief
   // scale's label left of it.
   const double pad_l = fm.horizontalAdvance(relief_text) + 10;
-  const double pad_r = fm.horizontalAdvance(QStringLiteral("00.0") + tr(" m")) + 16;
+  const double pad_r = fm.horizontalAdvance(QStringLiteral("00.0") + ReportPdf::tr(" m")) + 16;
   const double pad_t = fm.height();
   const double pad_b = 2.2 * fm.height() + 8;
   const double scale = std::min((size.width() - pad_l - pad_r) / (x_max - x_min),
@@ -588,7 +585,7 @@ QImage renderObliqueView(const ChangePatch& patch, const DetectedChange& change,
     const QPointF q = at(wall(w.cols - 1, (z0 - z) / g.row_m, 0));
     p.drawLine(q, q + QPointF(tick, 0));
     p.drawText(QPointF(q.x() + tick + 3, q.y() + fm.ascent() / 2.5),
-               locale.toString(-z + 0.0, 'f', decimalsFor(zs)) + tr(" m"));
+               locale.toString(-z + 0.0, 'f', decimalsFor(zs)) + ReportPdf::tr(" m"));
   }
   {
     const QPointF a = at(relief_foot), b = at(relief_top);
@@ -607,9 +604,10 @@ QImage renderObliqueView(const ChangePatch& patch, const DetectedChange& change,
   }
 
   p.setPen(kInk);
-  const QString caption = exaggeration > 1 ? tr("Seen from the shaft; relief exaggerated ×%1")
-                                                 .arg(locale.toString(exaggeration, 'f', 0))
-                                           : tr("Seen from the shaft; relief to scale");
+  const QString caption = exaggeration > 1
+                              ? ReportPdf::tr("Seen from the shaft; relief exaggerated ×%1")
+                                    .arg(locale.toString(exaggeration, 'f', 0))
+                              : ReportPdf::tr("Seen from the shaft; relief to scale");
   p.drawText(QRectF(0, size.height() - caption_h, size.width(), caption_h),
              Qt::AlignHCenter | Qt::AlignVCenter | Qt::TextWordWrap, caption);
   return out;

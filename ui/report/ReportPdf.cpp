@@ -22,6 +22,13 @@
 namespace sw::ui {
 namespace {
 
+// changes.json's registration_source in words; another value (a newer writer's) as it stands.
+QString registrationSource(const std::string& source) {
+  if (source == "measured") return ReportPdf::tr("measured");
+  if (source == "given") return ReportPdf::tr("given");
+  return QString::fromStdString(source);
+}
+
 const QColor kInk(30, 30, 30);
 const QColor kMuted(100, 100, 100);
 const QColor kRule(170, 170, 170);
@@ -837,7 +844,8 @@ class Writer {
                .arg(millimetres(l.surface_noise_m), count(l.samples)),
            {}},
           {ReportPdf::tr("Registration"),
-           ReportPdf::tr("%1 (%2)").arg(millimetres(l.registration_m), qs(l.registration_source)),
+           ReportPdf::tr("%1 (%2)").arg(millimetres(l.registration_m),
+                                        registrationSource(l.registration_source)),
            {}},
           {ReportPdf::tr("Systematic offset"), millimetres(l.bias_m, 1), {}},
       };

@@ -49,6 +49,16 @@ QStringList availableLanguages() {
   return out;
 }
 
+QTranslator* installTextTranslation(QCoreApplication& app, const QString& language) {
+  auto* t = new QTranslator(&app);
+  if (!t->load(translationResource(language))) {
+    delete t;
+    return nullptr;
+  }
+  QCoreApplication::installTranslator(t);
+  return t;
+}
+
 bool installTranslation(QApplication& app, const QString& language) {
   const QLocale locale = language.isEmpty() ? QLocale::system() : QLocale(language);
   const bool english = locale.language() == QLocale::English || locale.language() == QLocale::C;

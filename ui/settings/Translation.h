@@ -7,6 +7,8 @@
 #include <QStringList>
 
 class QApplication;
+class QCoreApplication;
+class QTranslator;
 
 namespace sw::ui {
 
@@ -18,6 +20,12 @@ namespace sw::ui {
 // false when no ShaftWatch translation exists for a language other than English (the interface
 // then stays English); a missing Qt translation is only logged.
 bool installTranslation(QApplication& app, const QString& language);
+
+// For the command line (`shaftwatch report --language`): ShaftWatch's own translation of
+// `language` installed in `app`, nothing else (no Qt strings, no widgets, the default locale
+// left alone). Returns the translator, owned by `app`, or nullptr when the language has none
+// (English needs none; the caller tells the two apart with availableLanguages()).
+QTranslator* installTextTranslation(QCoreApplication& app, const QString& language);
 
 // The language codes that have a translation in the resources, e.g. {"de", "en"}.
 QStringList availableLanguages();
