@@ -56,8 +56,8 @@ TEST(RaycastIndex, CastsAsTheVolumeDoesToTheBit) {
     const Pose& T = f.frames.T_world_sensor_true[k];
     const RaycastResult direct = raycast(f.volume, T, rays);
     ASSERT_GT(static_cast<double>(direct.hits), 0.9 * static_cast<double>(rays.size()));
-    // The first cast through the index finds out which blocks can end a crossing, the second
-    // knows it already; both as the volume alone.
+    // The first cast through the index finds out which blocks no crossing can end in, the
+    // second passes them unread; both cast as the volume alone does.
     for (int pass = 0; pass < 2; ++pass) {
       RaycastResult through;
       raycast(index, T, rays, {}, through);
