@@ -26,6 +26,17 @@ bool mayEndCrossing(const VoxelBlock& block) {
   return any != 0;
 }
 
+// The box of the volume's blocks, inclusive; lo > hi when there are none.
+void blockBox(const TsdVolume& volume, Eigen::Vector3i* lo, Eigen::Vector3i* hi) {
+  *lo = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());
+  *hi = Eigen::Vector3i::Constant(std::numeric_limits<int>::min());
+  for (const BlockIndex& b : volume.blockIndices()) {
+    const Eigen::Vector3i c(b.x, b.y, b.z);
+    *lo = lo->cwiseMin(c);
+    *hi = hi->cwiseMax(c);
+  }
+}
+
 // The block cells that can hold a block: the box of existing blocks within the rays' reach.
 // Inside it, a table with the slot of every cell's block (up to 4 M cells, 16 MB) or else an
 // occupancy bitmap (up to 256 M cells) answers without a hash probe, so that crossing empty space
@@ -45,17 +56,12 @@ class BlockGrid {
     const Eigen::Vector3f lo = to_blocks(lo_volume);
     const Eigen::Vector3f hi = to_blocks(hi_volume);
     if (!lo.allFinite() || !hi.allFinite() || volume.blockCount() == 0) return;
-    Eigen::Vector3i b_lo = Eigen::Vector3i::Constant(std::numeric_limits<int>::max());
-    Eigen::Vector3i b_hi = Eigen::Vector3i::Constant(std::numeric_limits<int>::min());
+    Eigen::Vector3i b_lo, b_hi;
     if (index != nullptr) {
       b_lo = index->blockLo();
       b_hi = index->blockHi();
     } else {
-      for (const BlockIndex& b : volume.blockIndices()) {
-        const Eigen::Vector3i c(b.x, b.y, b.z);
-        b_lo = b_lo.cwiseMin(c);
-        b_hi = b_hi.cwiseMax(c);
-      }
+      blockBox(volume, &b_lo, &b_hi);
     }
     auto clampToInt = [](float x) {
       return floorToInt(std::clamp(x, -static_cast<float>(kBlockIndexLimit),
@@ -667,15 +673,9 @@ void raycast(const RaycastIndex& index, const Pose& T_world_sensor, const RaySet
 RaycastIndex::RaycastIndex(const TsdVolume& volume)
     : volume_(volume),
       block_count_(volume.blockCount()),
-      block_lo_(Eigen::Vector3i::Constant(std::numeric_limits<int>::max())),
-      block_hi_(Eigen::Vector3i::Constant(std::numeric_limits<int>::min())),
       passable_(std::make_unique<std::atomic<std::uint8_t>[]>(volume.blockCount())) {
+  blockBox(volume, &block_lo_, &block_hi_);
   const std::span<const BlockIndex> keys = volume.blockIndices();
-  for (const BlockIndex& b : keys) {
-    const Eigen::Vector3i c(b.x, b.y, b.z);
-    block_lo_ = block_lo_.cwiseMin(c);
-    block_hi_ = block_hi_.cwiseMax(c);
-  }
   if (keys.empty()) return;
   // A counting sort by layer keeps the slots of a layer in slot order.
   layer_start_.assign(static_cast<std::size_t>(block_hi_.z() - block_lo_.z()) + 2, 0);
