@@ -16,7 +16,7 @@ json finiteOrNull(double v) {
   return std::isfinite(v) ? json(v) : json(nullptr);
 }
 
-json parameters(const AlignConfig& c) {
+json parameters(const AlignConfig& c, PointsProjection projection) {
   json stages = json::array();
   for (const AlignStage& s : c.frame.stages)
     stages.push_back({{"kernel_width_m", s.kernel_width_m}, {"max_rays", s.max_rays}});
@@ -38,6 +38,7 @@ json parameters(const AlignConfig& c) {
           {"min_noise_m", f.min_noise_m},
           {"up_world", {f.up_world.x(), f.up_world.y(), f.up_world.z()}},
           {"min_matches", f.min_matches},
+          {"pool_m", c.pool_m},
           {"prior",
            {{"translation_m", p.translation_m},
             {"translation_per_m", p.translation_per_m},
@@ -45,7 +46,7 @@ json parameters(const AlignConfig& c) {
             {"rotation_deg_per_m", p.rotation_deg_per_m},
             {"initial_translation_m", p.initial_translation_m},
             {"initial_rotation_deg", p.initial_rotation_deg}}},
-          {"projection", toString(c.fuse.projection)}};
+          {"projection", toString(projection)}};
 }
 
 json frameJson(const FrameCorrection& f, const Campaign& current) {
@@ -61,6 +62,8 @@ json frameJson(const FrameCorrection& f, const Campaign& current) {
           {"step_m", f.step_m},
           {"step_deg", f.step_deg},
           {"travel_m", f.travel_m},
+          {"extent_m", f.extent_m},
+          {"pooled_frames", f.pooled_frames},
           {"rms_m", a.rms_m},
           {"inlier_ratio", a.inlier_ratio},
           {"rays", a.rays},
@@ -94,12 +97,13 @@ json alignmentToJson(const AlignResult& result, const AlignConfig& config,
           {"reference", sources.reference},
           {"current", sources.current},
           {"convention", "T_world_sensor_corrected = T_fix * T_world_sensor_estimated"},
-          {"parameters", parameters(config)},
+          {"parameters", parameters(config, result.projection)},
           {"summary",
            {{"frames", s.frames},
             {"converged", s.converged},
             {"degenerate", s.degenerate},
             {"without_overlap", s.without_overlap},
+            {"pooled", s.pooled},
             {"max_correction_m", s.max_correction_m},
             {"max_correction_deg", s.max_correction_deg},
             {"max_correction_frame", s.max_correction_frame},

@@ -12,6 +12,13 @@
 // changes by a few centimetres and tenths of a degree, plus a rate per metre travelled. Where a
 // frame's data does not constrain a direction (the axis of a featureless stretch), the
 // correction keeps the value the prior carries forward, and the frame is flagged degenerate.
+//
+// A frame whose points span less than `pool_m` along its sensor's z axis (the ring of a profiler,
+// which turns about that axis) cannot tell on its own where along the shaft it is, nor, on a round
+// wall, its heading. Such a frame is aligned together with the frames within pool_m / 2 of travel
+// either side of it, placed relative to it by the navigation's poses: over a few decimetres the
+// navigation's drift is far smaller than what the rings together constrain. Each frame still
+// gets its own correction.
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -43,6 +50,10 @@ struct AlignConfig {
   // Scenespace volume when `fuse_scene` is set. fuse.origin defaults to the model's origin.
   FuseConfig fuse;
   bool fuse_scene = false;  // also fuse the corrected frames into AlignResult::scene
+  // Frames spanning less than this along their sensor's z axis are aligned with their neighbours
+  // within half of it of travel either way (above). 0: every frame alone.
+  double pool_m = 0.5;
+  void validate() const;  // throws std::invalid_argument (also for frame and prior)
 };
 
 struct FrameCorrection {
@@ -55,12 +66,17 @@ struct FrameCorrection {
   // How far this frame's correction differs from the previous frame's (the prior's mean).
   double step_m = 0, step_deg = 0;
   double travel_m = 0;  // distance from the previous frame's estimated position
+  // The frame's measured points along its sensor's z axis, 5th to 95th percentile, and how many
+  // frames' measurements it was aligned with (itself included; more than 1 for a thin frame).
+  double extent_m = 0;
+  std::size_t pooled_frames = 1;
   FrameAlignment alignment;
 };
 
 struct AlignmentSummary {
   std::size_t frames = 0, converged = 0, degenerate = 0;
   std::size_t without_overlap = 0;  // frames that never had enough matches: the prior's pose
+  std::size_t pooled = 0;           // frames aligned together with their neighbours
   double max_correction_m = 0, max_correction_deg = 0;
   std::size_t max_correction_frame = 0;
   double final_correction_m = 0, final_correction_deg = 0;
@@ -70,6 +86,7 @@ struct AlignmentSummary {
 
 struct AlignResult {
   Campaign aligned;  // the current campaign with corrected poses
+  PointsProjection projection = PointsProjection::CubeMap;  // the frames' (never Auto)
   std::vector<FrameCorrection> frames;
   AlignmentSummary summary;
   std::optional<TsdVolume> scene;  // with AlignConfig::fuse_scene

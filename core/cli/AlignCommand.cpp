@@ -1,5 +1,5 @@
 // shaftwatch align REFERENCE CURRENT --out DIR [--voxel M] [--projection NAME] [--free-tilt]
-//                                          [--search M] [--scene VOLUME]
+//                                          [--search M] [--pool M] [--scene VOLUME]
 #include <cstdio>
 #include <stdexcept>
 
@@ -43,14 +43,19 @@ TsdVolume referenceModel(const std::filesystem::path& path, const Args& a, const
 }  // namespace
 
 int runAlign(const std::vector<std::string>& args, Progress& progress) {
-  const Args a(args,
-               {{"--out", "DIR", "directory for campaign.json and alignment.json"},
-                {"--voxel", "M", "voxel size for fusing a reference campaign, metres (0.02)"},
-                {"--projection", "NAME", "points campaigns: cube-map (default) or cylindrical"},
-                {"--free-tilt", "", "also correct roll and pitch (default: kept as measured)"},
-                {"--search", "M", "extent of the search along and around the axis (0.5; 0: off)"},
-                {"--scene", "VOLUME", "also write the aligned current campaign fused (.swvol)"}},
-               2, 2);
+  const Args a(
+      args,
+      {{"--out", "DIR", "directory for campaign.json and alignment.json"},
+       {"--voxel", "M", "voxel size for fusing a reference campaign, metres (0.02)"},
+       {"--projection", "NAME",
+        "points campaigns: auto (default: cylindrical for profiles), cube-map or cylindrical"},
+       {"--free-tilt", "", "also correct roll and pitch (default: kept as measured)"},
+       {"--search", "M", "extent of the search along and around the axis (0.5; 0: off)"},
+       {"--pool", "M",
+        "align frames spanning less than M along the shaft with their neighbours within "
+        "M/2 (0.5; 0: off)"},
+       {"--scene", "VOLUME", "also write the aligned current campaign fused (.swvol)"}},
+      2, 2);
   const std::filesystem::path out = a.required("--out");
   const std::filesystem::path reference_path = a.positional()[0];
   const std::filesystem::path current_path = a.positional()[1];
@@ -71,6 +76,7 @@ int runAlign(const std::vector<std::string>& args, Progress& progress) {
   config.fuse.volume = voxelOption(a);
   config.frame.hold_tilt = !a.flag("--free-tilt");
   config.frame.search_extent_m = a.number("--search", config.frame.search_extent_m, 0.0, 5.0);
+  config.pool_m = a.number("--pool", config.pool_m, 0.0, 10.0);
   config.fuse_scene = scene_path.has_value();
 
   // Read the current campaign first: a bad one is reported before minutes of fusion.
@@ -122,6 +128,11 @@ int runAlign(const std::vector<std::string>& args, Progress& progress) {
       "  median residual %.1f mm, median inliers %.0f %%; converged %zu of %zu, "
       "degenerate %zu\n",
       s.median_rms_m * 1e3, s.median_inlier_ratio * 100, s.converged, s.frames, s.degenerate);
+  if (s.pooled > 0)
+    std::printf(
+        "  %zu frames span less than %.2f m along the shaft and were aligned together with "
+        "their neighbours\n",
+        s.pooled, config.pool_m);
   std::printf("  wrote %s and %s\n", (out / "campaign.json").string().c_str(),
               (out / "alignment.json").string().c_str());
   if (s.without_overlap > 0)

@@ -35,23 +35,23 @@ const std::vector<Command>& commands() {
        "turn one world-frame cloud into a campaign of depth slices", &runImportCloud, ""},
       {"fuse",
        "fuse CAMPAIGN --out VOLUME [--voxel M] [--truncation M] [--free-space M] [--max-weight N]\n"
-       "                   [--projection cube-map|cylindrical] [--slice-height M] [--color]",
+       "                   [--projection auto|cube-map|cylindrical] [--slice-height M] [--color]",
        "fuse a campaign into a TSD volume file", &runFuse, ""},
       {"mesh", "mesh VOLUME --out MESH.ply [--relative]", "extract the surface of a volume",
        &runMesh, ""},
       {"slice", "slice VOLUME --depth D --out PNG [--size PX] [--no-annotations]",
        "draw the red/blue slice at depth D", &runSlice, ""},
       {"align",
-       "align REFERENCE CURRENT --out DIR [--voxel M] [--projection cube-map|cylindrical]\n"
-       "                   [--free-tilt] [--search M] [--scene VOLUME]",
+       "align REFERENCE CURRENT --out DIR [--voxel M] [--projection auto|cube-map|cylindrical]\n"
+       "                   [--free-tilt] [--search M] [--pool M] [--scene VOLUME]",
        "correct the drift of CURRENT against REFERENCE (a campaign or a volume)", &runAlign, ""},
       {"diff",
        "diff REFERENCE CURRENT --out changes.json [--threshold M] [--registration M]\n"
-       "                   [--min-area M2] [--voxel M] [--projection cube-map|cylindrical]",
+       "                   [--min-area M2] [--voxel M] [--projection auto|cube-map|cylindrical]",
        "compare two volumes, or two campaigns already aligned", &runDiff, ""},
       {"inspect",
        "inspect REFERENCE CURRENT --out DIR [--threshold M] [--registration M]\n"
-       "                   [--min-area M2] [--voxel M] [--projection cube-map|cylindrical]",
+       "                   [--min-area M2] [--voxel M] [--projection auto|cube-map|cylindrical]",
        "fuse, align, fuse and compare; resumes in DIR", &runInspect, ""},
       // Needs Qt for the PDF: main() supplies it when built with the GUI (ui/report).
       {"report",

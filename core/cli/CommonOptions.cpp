@@ -6,9 +6,10 @@ namespace sw::cli {
 
 PointsProjection projectionOption(const Args& a) {
   const auto p = a.value("--projection");
-  if (!p || *p == "cube-map") return PointsProjection::CubeMap;
+  if (!p || *p == "auto") return PointsProjection::Auto;
+  if (*p == "cube-map") return PointsProjection::CubeMap;
   if (*p == "cylindrical") return PointsProjection::Cylindrical;
-  throw UsageError("--projection must be cube-map or cylindrical, not " + quotedToken(*p));
+  throw UsageError("--projection must be auto, cube-map or cylindrical, not " + quotedToken(*p));
 }
 
 VolumeConfig voxelOption(const Args& a) {

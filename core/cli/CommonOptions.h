@@ -5,7 +5,8 @@
 
 namespace sw::cli {
 
-// --projection cube-map|cylindrical (default cube-map); UsageError for anything else.
+// --projection auto|cube-map|cylindrical (default auto: cylindrical for profiles, else the cube
+// map; choosePointsProjection); UsageError for anything else.
 PointsProjection projectionOption(const Args& a);
 
 // --voxel M (default 0.02): the volume for fusing campaigns in align, diff and inspect, with the

@@ -78,7 +78,8 @@ int runDiff(const std::vector<std::string>& args, Progress& progress) {
   std::vector<OptionSpec> options = {
       {"--out", "FILE", "where to write changes.json"},
       {"--voxel", "M", "voxel size for fusing campaigns, metres (0.02)"},
-      {"--projection", "NAME", "points campaigns: cube-map (default) or cylindrical"}};
+      {"--projection", "NAME",
+       "points campaigns: auto (default: cylindrical for profiles), cube-map or cylindrical"}};
   appendChangeOptions(options);
   const Args a(args, options, 2, 2);
   const std::filesystem::path out = a.required("--out");

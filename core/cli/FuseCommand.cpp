@@ -13,17 +13,21 @@
 namespace sw::cli {
 
 int runFuse(const std::vector<std::string>& args, Progress& progress) {
-  const Args a(args,
-               {{"--out", "VOLUME", "volume file to write (.swvol)"},
-                {"--voxel", "M", "voxel size, metres (0.02)"},
-                {"--truncation", "M", "truncation distance, metres (3 voxels)"},
-                {"--free-space", "M",
-                 "free space carved in front of surfaces, metres (truncation + 7 voxels)"},
-                {"--max-weight", "N", "cap of the running average (32)"},
-                {"--projection", "NAME", "points campaigns: cube-map (default) or cylindrical"},
-                {"--slice-height", "M", "cylindrical projection: slice height (voxel size)"},
-                {"--color", "", "also fuse the colour of the points"}},
-               1, 1);
+  const Args a(
+      args,
+      {{"--out", "VOLUME", "volume file to write (.swvol)"},
+       {"--voxel", "M", "voxel size, metres (0.02)"},
+       {"--truncation", "M", "truncation distance, metres (3 voxels)"},
+       {"--free-space", "M",
+        "free space carved in front of surfaces, metres (truncation + 7 voxels)"},
+       {"--max-weight", "N", "cap of the running average (32)"},
+       {"--projection", "NAME",
+        "points campaigns: auto (default: cylindrical for profiles), cube-map or cylindrical"},
+       {"--slice-height", "M",
+        "cylindrical projection: slice height (voxel size; for profiles, the distance between "
+        "frames)"},
+       {"--color", "", "also fuse the colour of the points"}},
+      1, 1);
   FuseConfig config;
   VolumeConfig& v = config.volume;
   v.voxel_size_m = a.number("--voxel", v.voxel_size_m, 0.001, 1.0);
@@ -48,14 +52,18 @@ int runFuse(const std::vector<std::string>& args, Progress& progress) {
   info.created_by = std::string("shaftwatch ") + SHAFTWATCH_VERSION;
   info.extra["frames"] = r.frames;
   info.extra["projection"] =
-      campaign.sensor == SensorType::Tiff3D ? "tiff3d-rig" : toString(config.projection);
+      campaign.sensor == SensorType::Tiff3D ? "tiff3d-rig" : toString(r.projection);
   saveVolume(out, r.volume, info, progress);
 
   std::printf("fused %zu frames (%zu measurements) of %s into %s in %.1f s\n", r.frames, r.points,
               displayName(in).c_str(), out.string().c_str(), r.seconds);
-  std::printf("  voxel %.3f m, truncation %.3f m, %zu blocks, %.1f MB\n", v.voxel_size_m,
+  std::printf("  voxel %.3f m, truncation %.3f m, %zu blocks, %.1f MB; %s\n", v.voxel_size_m,
               v.truncation_m, r.volume.blockCount(),
-              static_cast<double>(r.volume.memoryBytes()) / 1e6);
+              static_cast<double>(r.volume.memoryBytes()) / 1e6,
+              campaign.sensor == SensorType::Tiff3D ? "the Tiff3D rig"
+              : r.projection == PointsProjection::Cylindrical
+                  ? "cylindrical projection (the frames are profiles)"
+                  : "cube-map projection");
   return 0;
 }
 

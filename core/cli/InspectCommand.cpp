@@ -19,7 +19,8 @@ int runInspect(const std::vector<std::string>& args, Progress& progress) {
   std::vector<OptionSpec> options = {
       {"--out", "DIR", "output directory (resumed when it holds an earlier run)"},
       {"--voxel", "M", "voxel size, metres (0.02)"},
-      {"--projection", "NAME", "points campaigns: cube-map (default) or cylindrical"}};
+      {"--projection", "NAME",
+       "points campaigns: auto (default: cylindrical for profiles), cube-map or cylindrical"}};
   appendChangeOptions(options);
   const Args a(args, options, 2, 2);
   InspectionConfig config;

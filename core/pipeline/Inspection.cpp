@@ -58,6 +58,13 @@ std::string hex(std::uint32_t a, std::uint32_t b) {
 
 // A fingerprint of text: two CRC-32C of it (forwards, and seeded differently), which is plenty
 // to notice that an input or a parameter changed (this is no protection against tampering).
+// ", as profiles (cylindrical projection)" where a points campaign was fused so, else "".
+const char* projectionNote(const Campaign& campaign, PointsProjection projection) {
+  return campaign.sensor != SensorType::Tiff3D && projection == PointsProjection::Cylindrical
+             ? ", as profiles (cylindrical projection)"
+             : "";
+}
+
 std::string fingerprint(const std::string& text) {
   const auto bytes = std::as_bytes(std::span(text.data(), text.size()));
   return hex(crc32c(bytes), crc32c(bytes, 0x9E3779B9u));
@@ -188,6 +195,13 @@ std::string summaryText(const ChangeSet& set, const AlignmentSummary* alignment,
                   alignment->frames, alignment->max_correction_m, alignment->max_correction_deg,
                   alignment->median_rms_m * 1e3, alignment->degenerate);
     out += line;
+    if (alignment->pooled > 0) {
+      std::snprintf(line, sizeof line,
+                    "           %zu frames too thin along the shaft to align alone (profiles) were "
+                    "aligned together with their neighbours\n",
+                    alignment->pooled);
+      out += line;
+    }
   }
   const DetectionLimit& l = set.limit;
   std::snprintf(line, sizeof line,
@@ -276,25 +290,38 @@ InspectionResult runInspection(const InspectionConfig& config, Progress& progres
   const fs::path& current_volume = paths.current_volume;
   const fs::path& aligned_dir = paths.aligned_dir;
 
+  // An automatic projection is decided for each campaign here (reading one frame of each), so
+  // that the fingerprints name the projection each is fused with.
+  const FuseConfig reference_fuse = resolveProjection(align.fuse, reference);
+  align.fuse = resolveProjection(align.fuse, current);
   char params[256];
   std::snprintf(params, sizeof params, "voxel %.17g truncation %.17g free %.17g projection %s",
-                v.voxel_size_m, v.truncation_m, v.free_space_m, toString(align.fuse.projection));
+                v.voxel_size_m, v.truncation_m, v.free_space_m,
+                toString(reference_fuse.projection));
   const std::string fp_reference = fingerprint(std::string("reference\n") + params + "\n" +
                                                campaignIdentity(reference_path, reference));
+  // The current's projection is named only where it differs from the reference's, so that the
+  // fingerprints of inspections made when both always shared one stay as they were.
+  const std::string current_projection =
+      align.fuse.projection == reference_fuse.projection
+          ? std::string()
+          : std::string("projection ") + toString(align.fuse.projection) + "\n";
   const std::string fp_align =
       fingerprint("align " + fp_reference + "\n" + campaignIdentity(current_path, current) +
-                  (align.frame.hold_tilt ? "hold tilt\n" : "free tilt\n"));
+                  (align.frame.hold_tilt ? "hold tilt\n" : "free tilt\n") + current_projection +
+                  formatText("pool %.17g\n", align.pool_m));
   const std::string fp_current = fingerprint("current " + fp_align);
   const std::string fp_changes =
       fingerprint("changes " + fp_current + "\n" + changeParameterText(change));
 
   runStep(dir, "reference", fp_reference, result.steps, progress, [&] {
     fs::create_directories(out / "volumes");
-    const FuseResult fused = fuseCampaign(reference, align.fuse, progress);
+    const FuseResult fused = fuseCampaign(reference, reference_fuse, progress);
     VolumeInfo info;
     info.source = displayName(reference_path);
     saveVolume(reference_volume, fused.volume, info, progress);
-    logInfo(formatText("fused the reference (%zu frames) in %.1f s", fused.frames, fused.seconds));
+    logInfo(formatText("fused the reference (%zu frames%s) in %.1f s", fused.frames,
+                       projectionNote(reference, fused.projection), fused.seconds));
   });
 
   std::optional<AlignmentSummary> alignment;
@@ -331,7 +358,8 @@ InspectionResult runInspection(const InspectionConfig& config, Progress& progres
     VolumeInfo info;
     info.source = "aligned " + displayName(current_path);
     saveVolume(current_volume, fused.volume, info, progress);
-    logInfo(formatText("fused the aligned current in %.1f s", fused.seconds));
+    logInfo(formatText("fused the aligned current (%zu frames%s) in %.1f s", fused.frames,
+                       projectionNote(aligned, fused.projection), fused.seconds));
   });
 
   runStep(dir, "changes", fp_changes, result.steps, progress, [&] {

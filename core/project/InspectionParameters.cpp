@@ -83,12 +83,13 @@ class ParameterReader {
   void projection(const char* key, PointsProjection& out) const {
     const json* v = find(key);
     if (v == nullptr) return;
-    for (const PointsProjection p : {PointsProjection::CubeMap, PointsProjection::Cylindrical})
+    for (const PointsProjection p :
+         {PointsProjection::Auto, PointsProjection::CubeMap, PointsProjection::Cylindrical})
       if (v->is_string() && v->get<std::string>() == toString(p)) {
         out = p;
         return;
       }
-    throw ParameterError(key, "must be \"cube-map\" or \"cylindrical\", not " +
+    throw ParameterError(key, "must be \"auto\", \"cube-map\" or \"cylindrical\", not " +
                                   (v->is_string() ? v->dump() : typeName(*v)));
   }
 

@@ -51,11 +51,8 @@ struct CylinderProjector {
 
 CylindricalModel::CylindricalModel(PointCloud points_sensor, const CylindricalConfig& config,
                                    double voxel_size_m, float truncation_m)
-    : points_(std::move(points_sensor)) {
+    : points_(std::move(points_sensor)), voxel_(voxel_size_m) {
   if (!points_.origin.isZero()) points_.rebase(Eigen::Vector3d::Zero());
-  slice_h_ = config.slice_height_m > 0 ? config.slice_height_m : voxel_size_m;
-  if (!(slice_h_ > 0)) throw std::invalid_argument("cylindrical model: slice height must be > 0");
-
   std::vector<float> rho_points;
   double z_min = INFINITY, z_max = -INFINITY;
   for (const Eigen::Vector3f& p : points_.points) {
@@ -64,6 +61,11 @@ CylindricalModel::CylindricalModel(PointCloud points_sensor, const CylindricalCo
     z_min = std::min(z_min, static_cast<double>(p.z()));
     z_max = std::max(z_max, static_cast<double>(p.z()));
   }
+  const bool ring = !rho_points.empty() && z_max - z_min < 0.5 * config.frame_spacing_m;
+  slice_h_ = config.slice_height_m > 0 ? config.slice_height_m
+             : ring                    ? std::max(config.frame_spacing_m, voxel_size_m)
+                                       : voxel_size_m;
+  if (!(slice_h_ > 0)) throw std::invalid_argument("cylindrical model: slice height must be > 0");
   double beam = config.beam_width_rad;
   if (!(beam > 0)) {
     // The voxel size seen at the median horizontal range.
@@ -78,9 +80,15 @@ CylindricalModel::CylindricalModel(PointCloud points_sensor, const CylindricalCo
   n_b_ = std::clamp(static_cast<int>(std::lround(2 * kPi / beam)), 4, 1 << 16);
   beam_w_ = 2 * kPi / n_b_;  // bins tile the circle exactly
   if (rho_points.empty()) return;
-  z0_ = std::floor(z_min / slice_h_) * slice_h_;
-  // One slice more than the span needs, so that the highest point falls inside.
-  n_z_ = static_cast<int>(std::floor((z_max - z0_) / slice_h_)) + 1;
+  if (ring && z_max - z_min < slice_h_) {
+    // One slice, centred on the ring: it stands for the wall half way to either neighbour.
+    n_z_ = 1;
+    z0_ = 0.5 * (z_min + z_max) - 0.5 * slice_h_;
+  } else {
+    z0_ = std::floor(z_min / slice_h_) * slice_h_;
+    // One slice more than the span needs, so that the highest point falls inside.
+    n_z_ = static_cast<int>(std::floor((z_max - z0_) / slice_h_)) + 1;
+  }
   if (static_cast<double>(n_z_) * n_b_ > 2e8)
     throw std::invalid_argument("cylindrical model: too many bins (slice height or beam too fine)");
 
@@ -143,7 +151,29 @@ CylindricalModel::CylindricalModel(PointCloud points_sensor, const CylindricalCo
 
 void CylindricalModel::integrate(TsdVolume& volume, const Pose& T_world_sensor) const {
   if (n_z_ == 0) return;
-  detail::integrateProjective(volume, T_world_sensor, projector(), points_.points, true);
+  if (!(slice_h_ > voxel_)) {
+    detail::integrateProjective(volume, T_world_sensor, projector(), points_.points, true);
+    return;
+  }
+  detail::integrateProjective(volume, T_world_sensor, projector(), bandSamples(), true);
+}
+
+std::vector<Eigen::Vector3f> CylindricalModel::bandSamples() const {
+  // Per point, heights in its own slice: half a voxel inside either end, a block apart between.
+  const double step = kBlockSide * voxel_;
+  std::vector<Eigen::Vector3f> samples;
+  samples.reserve(points_.size() * 2);
+  for (const Eigen::Vector3f& p : points_.points) {
+    if (!p.allFinite()) continue;
+    const int iz = std::clamp(
+        static_cast<int>(std::floor((static_cast<double>(p.z()) - z0_) / slice_h_)), 0, n_z_ - 1);
+    const double bottom = z0_ + iz * slice_h_ + 0.5 * voxel_;
+    const double top = z0_ + (iz + 1) * slice_h_ - 0.5 * voxel_;
+    for (double z = bottom; z < top; z += step)
+      samples.emplace_back(p.x(), p.y(), static_cast<float>(z));
+    samples.emplace_back(p.x(), p.y(), static_cast<float>(top));
+  }
+  return samples;
 }
 
 detail::CylinderProjector CylindricalModel::projector() const {

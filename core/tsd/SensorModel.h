@@ -142,9 +142,17 @@ class RigModel final : public SensorModel {
 // frame, which is the paper's (t_x, t_y, v_z) for an upright sensor). Azimuth bins wrap around
 // the 0/2 pi seam; voxels beyond the first and last slice are not updated; an empty bin is
 // filled only from true neighbours that agree.
+//
+// A frame that is one ring of a profiler (its points span less than half the distance to the
+// next frames) stands for the wall half way to the rings either side of it: its one slice is
+// that distance high and centred on the ring, so that the rings of a campaign tile the wall
+// instead of leaving bands between them that one campaign sees and the other does not.
 struct CylindricalConfig {
-  double slice_height_m = 0;  // 0: the volume's voxel size
+  double slice_height_m = 0;  // 0: the volume's voxel size, or frame_spacing_m for a ring
   double beam_width_rad = 0;  // 0: the voxel size seen at the median horizontal range
+  // How far this frame is from its neighbours along the campaign (half the distance between the
+  // frames before and after it; makeSensorModel fills it in). 0: unknown.
+  double frame_spacing_m = 0;
 };
 
 class CylindricalModel final : public SensorModel {
@@ -165,7 +173,12 @@ class CylindricalModel final : public SensorModel {
   detail::CylinderProjector projector() const;
 
   PointCloud points_;
-  double slice_h_ = 0, beam_w_ = 0, z0_ = 0;
+  // Where the bands of integrate() are allocated: the points, and where a slice is higher than
+  // a voxel, copies of them at its bottom and top (and a block apart between), so that every
+  // block the slice reaches exists.
+  std::vector<Eigen::Vector3f> bandSamples() const;
+
+  double slice_h_ = 0, beam_w_ = 0, z0_ = 0, voxel_ = 0;
   int n_z_ = 0, n_b_ = 0;
   std::vector<float> rho_;  // n_z * n_b horizontal ranges, 0 = empty
 };

@@ -24,4 +24,11 @@ T percentile(std::vector<T> v, double q) {
   return v[k];
 }
 
+// The 95th percentile less the 5th: how far values reach without their few outliers (how far a
+// frame's points reach along the shaft, say); 0 for an empty vector.
+template <typename T>
+T centralSpan(const std::vector<T>& v) {
+  return percentile(v, 0.95) - percentile(v, 0.05);
+}
+
 }  // namespace sw

@@ -80,12 +80,40 @@ TEST_F(VolumeCli, FusePrintsASummaryAndWritesTheVolume) {
                                               volume().string() + " in [0-9.]+ s\n")))
       << fuse_.out;
   EXPECT_TRUE(std::regex_search(
-      fuse_.out,
-      std::regex("\n  voxel 0\\.020 m, truncation 0\\.060 m, [0-9]+ blocks, [0-9.]+ MB\n")))
+      fuse_.out, std::regex("\n  voxel 0\\.020 m, truncation 0\\.060 m, [0-9]+ blocks, [0-9.]+ MB; "
+                            "cube-map projection\n")))
       << fuse_.out;
   EXPECT_TRUE(fs::is_regular_file(volume()));
   // Nothing but the volume next to it (no temporary file left by the atomic write).
   EXPECT_EQ(entries(dir_->path()), (std::vector<std::string>{"short.json", "sim", "v.swvol"}));
+}
+
+// A profiler's rings are fused with the cylindrical projection unless told otherwise, and the
+// summary says which projection was used.
+TEST(FuseCli, ProfilerRingsAreFusedAsProfiles) {
+  test::TempDir dir;
+  test::writeFile(dir / "short.json", R"({"shaft_length_m": 2, "changes": [],
+                    "sensor": "profiler"})");
+  const CommandResult sim =
+      runCommand(exe() + " simulate --preset demo --quiet --config " +
+                 (dir / "short.json").string() + " --out " + (dir / "sim").string());
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  const std::string campaign = (dir / "sim" / "reference").string();
+  CommandResult r =
+      runCommand(exe() + " fuse --quiet " + campaign + " --out " + (dir / "a.swvol").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "; cylindrical projection (the frames are profiles)\n")) << r.out;
+  r = runCommand(exe() + " fuse --quiet " + campaign + " --projection cube-map --out " +
+                 (dir / "b.swvol").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.out, "; cube-map projection\n")) << r.out;
+  r = runCommand(exe() + " fuse --quiet " + campaign + " --projection fisheye --out " +
+                 (dir / "c.swvol").string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(
+      contains(r.err, "--projection must be auto, cube-map or cylindrical, not \"fisheye\""))
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir / "c.swvol"));
 }
 
 TEST_F(VolumeCli, InfoDescribesTheFusedVolume) {

@@ -169,6 +169,34 @@ TEST(CampaignAlignment, FeaturelessCylinderDoesNotSlideAlongTheAxis) {
   EXPECT_LT(max_lateral, 0.02);
 }
 
+// A profiler's rings, 3 cm apart: one ring alone says nothing about where along the shaft it is,
+// and little about its heading in a round shaft. Aligned together with the rings within 0.25 m
+// either side (the default pool), they are held to millimetres along the axis and hundredths of
+// a degree; each ring alone slides by centimetres and tenths of a degree. Both campaigns are
+// fused as profiles (the automatic projection picks the cylindrical one for rings).
+TEST(CampaignAlignment, ProfilerRingsAreAlignedWithTheirNeighbours) {
+  sim::SimConfig config = sim::presetConfig("demo", 1);
+  config.sensor = sim::SensorKind::Profiler;
+  config.shaft_length_m = 12;
+  const AlignedScene pooled = test::simulateAndAlign(config, "profiler, pooled");
+  const AlignmentSummary& s = pooled.result.summary;
+  EXPECT_EQ(pooled.result.projection, PointsProjection::Cylindrical);
+  EXPECT_EQ(s.pooled, s.frames);
+  for (const FrameCorrection& f : pooled.result.frames) {
+    EXPECT_LT(f.extent_m, 0.05) << "frame " << f.index;
+    EXPECT_GE(f.pooled_frames, 9u) << "frame " << f.index;  // 0.25 m ahead or behind at the ends
+  }
+  EXPECT_GT(pooled.before.max_m, 0.3);
+  EXPECT_LT(pooled.after.max_m, 0.02);
+  EXPECT_LT(pooled.after.max_deg, 0.2);
+
+  AlignConfig alone;
+  alone.pool_m = 0;
+  const AlignedScene single = test::simulateAndAlign(config, "profiler, each ring alone", alone);
+  EXPECT_EQ(single.result.summary.pooled, 0u);
+  EXPECT_GT(single.after.max_m, 2 * pooled.after.max_m);
+}
+
 // Gains and losses in the current campaign are outliers to the registration: the aligned poses
 // agree with those of the same campaign without changes.
 TEST(CampaignAlignment, RealChangesDoNotPullThePoses) {

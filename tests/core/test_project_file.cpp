@@ -261,7 +261,8 @@ TEST(ProjectFile, EveryBreakOfTheContractNamesTheKey) {
       {"/current/manifest_sha256", "ABC", "current.manifest_sha256: \"ABC\" is not a SHA-256"},
       {"/saved_at", "yesterday", "saved_at: \"yesterday\" is not a UTC time"},
       {"/parameters/voxel_size_m", 0, "parameters.voxel_size_m: must be in [0.0001, 10] m"},
-      {"/parameters/projection", "fisheye", "parameters.projection: must be \"cube-map\" or"},
+      {"/parameters/projection", "fisheye",
+       "parameters.projection: must be \"auto\", \"cube-map\" or"},
       {"/parameters/opening_px", 1.5, "parameters.opening_px: must be an integer"},
       {"/parameters", json::array(), "parameters: must be an object, not array"},
       {"/review/decisions/0/status", "maybe",
@@ -432,6 +433,19 @@ TEST(ProjectFile, InfoDescribesAndChecksAProject) {
   EXPECT_TRUE(test::contains(r.out, "(campaign.json changed)")) << r.out;
   EXPECT_TRUE(test::contains(r.out, "1 problem(s):")) << r.out;
   EXPECT_TRUE(test::contains(r.out, "NOT up to date")) << r.out;
+}
+
+// The default projection is decided per campaign (cylindrical for profiler rings); a project
+// says so as "auto", and one written before, with "cube-map", keeps the cube map.
+TEST(InspectionParameters, TheProjectionIsAutomaticUnlessAProjectChoseOne) {
+  const InspectionConfig defaults;
+  EXPECT_EQ(defaults.align.fuse.projection, PointsProjection::Auto);
+  EXPECT_EQ(inspectionParameters(defaults).at("projection"), "auto");
+  InspectionConfig config;
+  applyInspectionParameters(json{{"projection", "cube-map"}}, config);
+  EXPECT_EQ(config.align.fuse.projection, PointsProjection::CubeMap);
+  applyInspectionParameters(json{{"projection", "auto"}}, config);
+  EXPECT_EQ(config.align.fuse.projection, PointsProjection::Auto);
 }
 
 TEST(InspectionParameters, RoundTripThroughInspectionConfig) {
