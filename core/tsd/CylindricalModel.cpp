@@ -61,10 +61,12 @@ CylindricalModel::CylindricalModel(PointCloud points_sensor, const CylindricalCo
     z_min = std::min(z_min, static_cast<double>(p.z()));
     z_max = std::max(z_max, static_cast<double>(p.z()));
   }
+  // A ring's slice overlaps its neighbours' by a tenth of the spacing each way (SensorModel.h).
+  constexpr double kRingOverlap = 1.2;
   const bool ring = !rho_points.empty() && z_max - z_min < 0.5 * config.frame_spacing_m;
   slice_h_ = config.slice_height_m > 0 ? config.slice_height_m
-             : ring                    ? std::max(config.frame_spacing_m, voxel_size_m)
-                                       : voxel_size_m;
+             : ring ? std::max(kRingOverlap * config.frame_spacing_m, voxel_size_m)
+                    : voxel_size_m;
   if (!(slice_h_ > 0)) throw std::invalid_argument("cylindrical model: slice height must be > 0");
   double beam = config.beam_width_rad;
   if (!(beam > 0)) {

@@ -145,8 +145,9 @@ class RigModel final : public SensorModel {
 //
 // A frame that is one ring of a profiler (its points span less than half the distance to the
 // next frames) stands for the wall half way to the rings either side of it: its one slice is
-// that distance high and centred on the ring, so that the rings of a campaign tile the wall
-// instead of leaving bands between them that one campaign sees and the other does not.
+// centred on the ring and 1.2 times that distance high, so that the rings of a campaign tile
+// the wall, overlapping a little, instead of leaving bands between them that one campaign sees
+// and the other does not (or hairline gaps where the spacing changes from ring to ring).
 struct CylindricalConfig {
   double slice_height_m = 0;  // 0: the volume's voxel size, or frame_spacing_m for a ring
   double beam_width_rad = 0;  // 0: the voxel size seen at the median horizontal range

@@ -49,17 +49,17 @@ TEST(Profiles, ARingStandsForTheWallHalfWayToItsNeighbours) {
   CylindricalConfig config;
   config.frame_spacing_m = 0.1;  // rings 10 cm apart
   const CylindricalModel profile(ring(2.0), config, v.voxel_size_m);
-  EXPECT_DOUBLE_EQ(profile.sliceHeight(), 0.1);
+  EXPECT_NEAR(profile.sliceHeight(), 0.12, 1e-12);  // 1.2 spacings: neighbours overlap a little
   EXPECT_EQ(profile.slices(), 1);
 
   TsdVolume volume(v, Eigen::Vector3d::Zero());
   profile.integrate(volume, Pose::Identity());
-  // The wall 1 cm in front of the surface, at the heights of the voxel layers (odd centimetres):
-  // observed within 5 cm of the ring either way, not beyond.
-  for (double z : {-0.03, -0.01, 0.01, 0.03})
-    EXPECT_TRUE(observedAt(volume, 1.99, z)) << "z " << z;
-  for (double z : {-0.07, 0.07})
-    EXPECT_FALSE(observedAt(volume, 1.99, z)) << "z " << z;
+  // The wall's voxels (centres 2 cm apart, on the ring's height among them) within 6 cm of the
+  // ring either way are observed, those beyond are not.
+  for (double z : {-0.04, -0.02, 0.0, 0.02, 0.04})
+    EXPECT_TRUE(observedAt(volume, 2.0, z)) << "z " << z;
+  for (double z : {-0.08, 0.08})
+    EXPECT_FALSE(observedAt(volume, 2.0, z)) << "z " << z;
 
   // Without a spacing the slice is one voxel high, centred on the ring.
   const CylindricalModel alone(ring(2.0), {}, v.voxel_size_m);
