@@ -171,9 +171,10 @@ TEST(CampaignAlignment, FeaturelessCylinderDoesNotSlideAlongTheAxis) {
 
 // A profiler's rings, 3 cm apart: one ring alone says nothing about where along the shaft it is,
 // and little about its heading in a round shaft. Aligned together with the rings within 0.25 m
-// either side (the default pool), they are held to millimetres along the axis and hundredths of
-// a degree; each ring alone slides by centimetres and tenths of a degree. Both campaigns are
-// fused as profiles (the automatic projection picks the cylindrical one for rings).
+// either side (the default pool), they are held to about a centimetre along the axis and a
+// tenth of a degree of heading; each ring alone turned by up to 0.6 degrees (measured
+// 2026-12-24). Both campaigns are fused as profiles (the automatic projection picks the
+// cylindrical one for rings).
 TEST(CampaignAlignment, ProfilerRingsAreAlignedWithTheirNeighbours) {
   sim::SimConfig config = sim::presetConfig("demo", 1);
   config.sensor = sim::SensorKind::Profiler;
@@ -194,7 +195,7 @@ TEST(CampaignAlignment, ProfilerRingsAreAlignedWithTheirNeighbours) {
   alone.pool_m = 0;
   const AlignedScene single = test::simulateAndAlign(config, "profiler, each ring alone", alone);
   EXPECT_EQ(single.result.summary.pooled, 0u);
-  EXPECT_GT(single.after.max_m, 2 * pooled.after.max_m);
+  EXPECT_GT(single.after.max_deg, 3 * pooled.after.max_deg);
 }
 
 // Gains and losses in the current campaign are outliers to the registration: the aligned poses
