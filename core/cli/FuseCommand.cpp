@@ -24,7 +24,8 @@ int runFuse(const std::vector<std::string>& args, Progress& progress) {
        {"--projection", "NAME",
         "points campaigns: auto (default: cylindrical for profiles), cube-map or cylindrical"},
        {"--slice-height", "M",
-        "cylindrical projection: slice height (voxel size; for profiles, the distance between "
+        "cylindrical projection: slice height (voxel size; for profiles, 1.2 times the distance "
+        "between "
         "frames)"},
        {"--color", "", "also fuse the colour of the points"}},
       1, 1);

@@ -56,15 +56,15 @@ std::string hex(std::uint32_t a, std::uint32_t b) {
   return buf;
 }
 
-// A fingerprint of text: two CRC-32C of it (forwards, and seeded differently), which is plenty
-// to notice that an input or a parameter changed (this is no protection against tampering).
-// ", as profiles (cylindrical projection)" where a points campaign was fused so, else "".
+// ", as profiles: cylindrical projection" where a points campaign was fused so, else "".
 const char* projectionNote(const Campaign& campaign, PointsProjection projection) {
   return campaign.sensor != SensorType::Tiff3D && projection == PointsProjection::Cylindrical
-             ? ", as profiles (cylindrical projection)"
+             ? ", as profiles: cylindrical projection"
              : "";
 }
 
+// A fingerprint of text: two CRC-32C of it (forwards, and seeded differently), which is plenty
+// to notice that an input or a parameter changed (this is no protection against tampering).
 std::string fingerprint(const std::string& text) {
   const auto bytes = std::as_bytes(std::span(text.data(), text.size()));
   return hex(crc32c(bytes), crc32c(bytes, 0x9E3779B9u));

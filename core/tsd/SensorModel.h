@@ -149,7 +149,7 @@ class RigModel final : public SensorModel {
 // the wall, overlapping a little, instead of leaving bands between them that one campaign sees
 // and the other does not (or hairline gaps where the spacing changes from ring to ring).
 struct CylindricalConfig {
-  double slice_height_m = 0;  // 0: the volume's voxel size, or frame_spacing_m for a ring
+  double slice_height_m = 0;  // 0: the voxel size, or 1.2 frame_spacing_m for a ring
   double beam_width_rad = 0;  // 0: the voxel size seen at the median horizontal range
   // How far this frame is from its neighbours along the campaign (half the distance between the
   // frames before and after it; makeSensorModel fills it in). 0: unknown.
