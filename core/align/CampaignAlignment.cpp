@@ -59,22 +59,28 @@ struct PooledFrame {
 };
 
 // The measurements of the frames in the sensor frame of the one at T_world_sensor, each placed
-// by its estimated pose relative to it.
+// by its estimated pose relative to it. Every frame contributes, but only every k-th of its
+// measurements (frame j from the (j mod k)-th on, so that neighbouring rings fill in each other's
+// azimuths): as many rays as kPooledFramesWorth frames have, however many are pooled.
+constexpr std::size_t kPooledFramesWorth = 8;
 Measurements poolMeasurements(const std::vector<PooledFrame>& frames, const Pose& T_world_sensor) {
   Measurements pooled;
+  const std::size_t k =
+      std::max<std::size_t>(1, (frames.size() + kPooledFramesWorth - 1) / kPooledFramesWorth);
   std::size_t total = 0;
   for (const PooledFrame& f : frames)
-    total += f.measurements->size();
+    total += f.measurements->size() / k + 1;
   pooled.rays.origins_sensor.reserve(total);
   pooled.rays.directions_sensor.reserve(total);
   pooled.range_m.reserve(total);
   const Pose T_sensor_world = T_world_sensor.inverse();
-  for (const PooledFrame& f : frames) {
+  for (std::size_t j = 0; j < frames.size(); ++j) {
+    const PooledFrame& f = frames[j];
     const Pose T = T_sensor_world * f.T_world_sensor;
     const Eigen::Matrix3f R = T.linear().cast<float>();
     const Eigen::Vector3f t = T.translation().cast<float>();
     const Measurements& m = *f.measurements;
-    for (std::size_t i = 0; i < m.size(); ++i) {
+    for (std::size_t i = j % k; i < m.size(); i += k) {
       pooled.rays.origins_sensor.push_back(R * m.rays.origins_sensor[i] + t);
       pooled.rays.directions_sensor.push_back(R * m.rays.directions_sensor[i]);
       pooled.range_m.push_back(m.range_m[i]);
