@@ -17,8 +17,8 @@
 // which turns about that axis) cannot tell on its own where along the shaft it is, nor, on a round
 // wall, its heading. Such a frame is aligned together with the frames within pool_m / 2 of travel
 // either side of it, placed relative to it by the navigation's poses: over a few decimetres the
-// navigation's drift is far smaller than what the rings together constrain. Each frame still
-// gets its own correction.
+// navigation's drift is far smaller than what the rings together constrain. The pooled rays are
+// thinned to as many as 8 frames have. Each frame still gets its own correction.
 #include <cstddef>
 #include <optional>
 #include <vector>
