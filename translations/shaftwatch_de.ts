@@ -1754,32 +1754,32 @@ Volumen: %5 m³</translation>
     <name>sw::ui::ReportPdf</name>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="581"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="899"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="913"/>
         <source>Checked against the points</source>
         <translation>Geprüft an den Punkten</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="874"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="888"/>
         <source>every change stands out of both surveys&apos; own points by the threshold or more</source>
         <translation>jede Veränderung hebt sich um die Schwelle oder mehr aus den Punkten beider Messungen ab</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="892"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="906"/>
         <source>1 change of the volumes dismissed, which the surveys&apos; own points do not show: %1</source>
         <translation>1 Veränderung der Volumen aussortiert, die die Punkte der Messungen nicht zeigen: %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="894"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="908"/>
         <source>%1 changes of the volumes dismissed, which the surveys&apos; own points do not show: %2</source>
         <translation>%1 Veränderungen der Volumen aussortiert, die die Punkte der Messungen nicht zeigen: %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="886"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="900"/>
         <source>%1 at %2 m (%3 in the volumes, %4 in the points)</source>
         <translation>%1 bei %2 m (%3 in den Volumen, %4 in den Punkten)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="882"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="896"/>
         <source>%1 more in changes.json</source>
         <translation>%1 weitere in changes.json</translation>
     </message>
@@ -1991,13 +1991,13 @@ Volumen: %5 m³</translation>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="702"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1247"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1261"/>
         <source>ShaftWatch %1</source>
         <translation>ShaftWatch %1</translation>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="707"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1218"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1232"/>
         <source>Fingerprint</source>
         <translation>Fingerabdruck</translation>
     </message>
@@ -2024,108 +2024,108 @@ Volumen: %5 m³</translation>
         <translation>Im Inspektionsordner wurde kein Ausrichtungsprotokoll (aligned/alignment.json) gefunden.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="742"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="756"/>
         <source>horizontal |Δx, Δy|</source>
         <translation>horizontal |Δx, Δy|</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="743"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="757"/>
         <source>vertical Δz</source>
         <translation>vertikal Δz</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="745"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="759"/>
         <source>residual RMS</source>
         <translation>RMS der Residuen</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="756"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="770"/>
         <source>depth below the collar (m)</source>
         <translation>Teufe unter Rasenhängebank (m)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="766"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="780"/>
         <source>Drift correction along the shaft: translation</source>
         <translation>Driftkorrektur entlang des Schachts: Verschiebung</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="768"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="782"/>
         <source>correction (cm)</source>
         <translation>Korrektur (cm)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="771"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="785"/>
         <source>Drift correction along the shaft: rotation</source>
         <translation>Driftkorrektur entlang des Schachts: Drehung</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="773"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="787"/>
         <source>rotation (°)</source>
         <translation>Drehung (°)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="778"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="792"/>
         <source>Registration residual</source>
         <translation>Residuum der Registrierung</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="778"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="792"/>
         <source>RMS (mm)</source>
         <translation>RMS (mm)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="791"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="805"/>
         <source>No decisions recorded: all are pending.</source>
         <translation>Keine Entscheidungen erfasst: alle sind offen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="796"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="810"/>
         <source>By kind</source>
         <translation>Nach Art</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="797"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="811"/>
         <source>By status</source>
         <translation>Nach Status</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="798"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="812"/>
         <source>By severity</source>
         <translation>Nach Schwere</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="802"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="816"/>
         <source>total</source>
         <translation>gesamt</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="829"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="843"/>
         <source>Detection limit</source>
         <translation>Nachweisgrenze</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="832"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="846"/>
         <source>changes.json records no detection limit.</source>
         <translation>changes.json enthält keine Nachweisgrenze.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="835"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="849"/>
         <source>Threshold used</source>
         <translation>Verwendete Schwelle</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="837"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="851"/>
         <source>(given)</source>
         <translation>(vorgegeben)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="837"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="851"/>
         <source>(computed: LoD95)</source>
         <translation>(berechnet: LoD95)</translation>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="551"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="839"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="853"/>
         <source>LoD95</source>
         <translation>LoD95</translation>
     </message>
@@ -2324,309 +2324,319 @@ Volumen: %5 m³</translation>
     </message>
     <message>
         <location filename="../ui/report/ReportPdf.cpp" line="744"/>
+        <source>The frames were profiles, too thin along the shaft to be registered alone; each was registered together with the frames within %1 of it.</source>
+        <translation>Die Aufnahmen waren Profile, entlang des Schachts zu dünn, um allein registriert zu werden; jede wurde zusammen mit den Aufnahmen im Umkreis von %1 registriert.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="748"/>
+        <source>%1 of the frames were profiles, too thin along the shaft to be registered alone; each was registered together with the frames within %2 of it.</source>
+        <translation>%1 der Aufnahmen waren Profile, entlang des Schachts zu dünn, um allein registriert zu werden; jede wurde zusammen mit den Aufnahmen im Umkreis von %2 registriert.</translation>
+    </message>
+    <message>
+        <location filename="../ui/report/ReportPdf.cpp" line="758"/>
         <source>rotation angle of T_fix</source>
         <translation>Drehwinkel von T_fix</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="747"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="761"/>
         <source>degenerate or not converged</source>
         <translation>degeneriert oder nicht konvergiert</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="784"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="798"/>
         <source>Summary</source>
         <translation>Zusammenfassung</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="787"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="801"/>
         <source>No change was detected.</source>
         <translation>Es wurde keine Veränderung erkannt.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="788"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="802"/>
         <source>1 change was detected.</source>
         <translation>1 Veränderung wurde erkannt.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="789"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="803"/>
         <source>%1 changes were detected.</source>
         <translation>%1 Veränderungen wurden erkannt.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="840"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="854"/>
         <source>%1 = 1.96 × (surface noise + registration)</source>
         <translation>%1 = 1.96 × (Wandrauschen + Registrierung)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="842"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="856"/>
         <source>Surface noise</source>
         <translation>Wandrauschen</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="843"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="857"/>
         <source>%1 (robust sigma on %2 wall voxels where both surveys agree)</source>
         <translation>%1 (robustes Sigma aus %2 Wandvoxeln, in denen beide Messungen übereinstimmen)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="846"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="860"/>
         <source>Registration</source>
         <translation>Registrierung</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="847"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="861"/>
         <source>%1 (%2)</source>
         <translation>%1 (%2)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="850"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="864"/>
         <source>Systematic offset</source>
         <translation>Systematischer Versatz</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="854"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="868"/>
         <source>False-alarm limit</source>
         <translation>Fehlalarmgrenze</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="855"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="869"/>
         <source>%1 L above the threshold (area × excess displacement), from the tail of %2 clusters; %3 turned away</source>
         <translation>%1 L über der Schwelle (Fläche × Abweichung über der Schwelle), aus dem Verteilungsende von %2 Clustern; %3 abgewiesen</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="862"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="876"/>
         <source>Sightings</source>
         <translation>Erfassungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="863"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="877"/>
         <source>voxels compared where each survey saw them %1 or more times (three quarters of the walls were seen %2 or more times by the reference, %3 or more by the current)</source>
         <translation>verglichen wurden die Voxel, die jede Messung %1-mal oder öfter erfasst hat (drei Viertel der Wände hat die Referenzmessung %2-mal oder öfter erfasst, die Folgemessung %3-mal oder öfter)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="903"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="917"/>
         <source>Wall compared</source>
         <translation>Verglichene Wandfläche</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="911"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="925"/>
         <source>Changes smaller than the threshold cannot be told from noise and registration error, and are not reported.</source>
         <translation>Veränderungen unterhalb der Schwelle sind von Rauschen und Registrierfehler nicht zu unterscheiden und werden nicht gemeldet.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="919"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="933"/>
         <source>Findings</source>
         <translation>Befunde</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="924"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="938"/>
         <source>Depth below the collar; bearing clockwise from grid north about the shaft axis; size is the box&apos;s length × width on the wall, with the changed area under it; max is the 95th percentile of the wall&apos;s displacement.</source>
         <translation>Teufe unter Rasenhängebank; Azimut im Uhrzeigersinn ab Gitternord um die Schachtachse; Größe ist Länge × Breite des Hüllquaders auf der Schachtwand, darunter die veränderte Fläche; Max. ist das 95. Perzentil der Abweichung der Schachtwand.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="970"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="984"/>
         <source>The wall unrolled: bearing across (north at 0°, east at 90°), depth down, the current survey&apos;s displacement from the reference in colour (red: gain, blue: loss). Every change is outlined with its id, whatever its status.</source>
         <translation>Die abgewickelte Schachtwand: Azimut waagerecht (Nord bei 0°, Ost bei 90°), Teufe nach unten, die Abweichung der Folgemessung von der Referenzmessung farbig (rot: Zuwachs, blau: Abtrag). Jede Veränderung ist mit ihrer Nummer umrandet, unabhängig von ihrem Status.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="977"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="991"/>
         <source>Location of the changes</source>
         <translation>Lage der Veränderungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="997"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1011"/>
         <source>Confirmed changes</source>
         <translation>Bestätigte Veränderungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1076"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1090"/>
         <source>%1 × %2 m on the wall, area %3 m², volume %4 m³</source>
         <translation>%1 × %2 m auf der Schachtwand, Fläche %3 m², Volumen %4 m³</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1105"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1119"/>
         <source>Cross-section at the change: reference wall black, current wall orange, an enlarged inset on the right</source>
         <translation>Querschnitt an der Veränderung: Wand der Referenzmessung schwarz, der Folgemessung orange, rechts ein vergrößerter Ausschnitt</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1112"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1126"/>
         <source>Developed view: the wall around the change unrolled</source>
         <translation>Abwicklung: die Schachtwand um die Veränderung</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1116"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1130"/>
         <source>The same wall in an oblique view, the change&apos;s box outlined</source>
         <translation>Dieselbe Wand in Schrägansicht, Hüllquader der Veränderung umrandet</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1123"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1137"/>
         <source>Reference survey: the slice through the change</source>
         <translation>Referenzmessung: der Schnitt durch die Veränderung</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1127"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1141"/>
         <source>Current survey (aligned): the same slice</source>
         <translation>Folgemessung (ausgerichtet): derselbe Schnitt</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1138"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1152"/>
         <source>Rejected changes</source>
         <translation>Verworfene Veränderungen</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1191"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1205"/>
         <source>Sign-off</source>
         <translation>Unterzeichnung</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1220"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1234"/>
         <source>SHA-256 over the campaigns&apos; manifests, changes.json, the parameters and the decisions. Run “shaftwatch report” on the project to check this report: it prints the project&apos;s fingerprint as it is now, and the same fingerprint means that this report matches the project.</source>
         <translation>SHA-256 über die Manifeste der Messungen, changes.json, die Parameter und die Entscheidungen. Zur Prüfung dieses Berichts „shaftwatch report“ auf das Projekt anwenden: Es gibt den aktuellen Fingerabdruck des Projekts aus, und derselbe Fingerabdruck bedeutet, dass dieser Bericht zum Projekt passt.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="921"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="935"/>
         <source>No change above the detection limit was found.</source>
         <translation>Es wurde keine Veränderung über der Nachweisgrenze gefunden.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="904"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="918"/>
         <source>%1 m²; seen by the reference only %2 m², by the current only %3 m², by both too few times to compare %4 m²</source>
         <translation>%1 m²; nur von der Referenzmessung erfasst %2 m², nur von der Folgemessung %3 m², von beiden zu selten für einen Vergleich %4 m²</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="931"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1141"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1174"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="945"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1155"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1188"/>
         <source>ID</source>
         <translation>Nr.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="932"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1142"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="946"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1156"/>
         <source>Depth
 (m)</source>
         <translation>Teufe
 (m)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="933"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1143"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="947"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1157"/>
         <source>Bearing
 (°)</source>
         <translation>Azimut
 (°)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="934"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1144"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1176"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="948"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1158"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1190"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="935"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="949"/>
         <source>Size (m)</source>
         <translation>Größe (m)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="936"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1145"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="950"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1159"/>
         <source>Max
 (mm)</source>
         <translation>Max.
 (mm)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="937"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1091"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="951"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1105"/>
         <source>Severity</source>
         <translation>Schwere</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="938"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1177"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="952"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1191"/>
         <source>Status</source>
         <translation>Status</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="939"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1092"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="953"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1106"/>
         <source>Action</source>
         <translation>Maßnahme</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="940"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1094"/>
-        <location filename="../ui/report/ReportPdf.cpp" line="1178"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="954"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1108"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1192"/>
         <source>Note</source>
         <translation>Notiz</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="944"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="958"/>
         <source>%1&#xa0;×&#xa0;%2</source>
         <translation>%1&#xa0;×&#xa0;%2</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="946"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="960"/>
         <source>%1&#xa0;m²</source>
         <translation>%1&#xa0;m²</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="958"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="972"/>
         <source>by %1</source>
         <translation>bis %1</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="999"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1013"/>
         <source>No change has been confirmed.</source>
         <translation>Es wurde keine Veränderung bestätigt.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1000"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1014"/>
         <source>No decisions recorded: no change is confirmed.</source>
         <translation>Keine Entscheidungen erfasst: Keine Veränderung ist bestätigt.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1067"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1081"/>
         <source>Change %1: %2 at %3 depth, bearing %4</source>
         <translation>Veränderung %1: %2 in %3 Teufe, Azimut %4</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1075"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1089"/>
         <source>Size</source>
         <translation>Größe</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1079"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1093"/>
         <source>Displacement</source>
         <translation>Abweichung</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1080"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1094"/>
         <source>max %1, mean %2</source>
         <translation>max. %1, im Mittel %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1083"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1097"/>
         <source>Score</source>
         <translation>Signifikanz</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1084"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1098"/>
         <source>Box centre</source>
         <translation>Mitte des Hüllquaders</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1085"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1099"/>
         <source>x %1, y %2, z %3 m</source>
         <translation>x %1, y %2, z %3 m</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1093"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1107"/>
         <source>Deadline</source>
         <translation>Frist</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1095"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1109"/>
         <source>Decided</source>
         <translation>Entschieden</translation>
     </message>
@@ -2636,72 +2646,72 @@ Volumen: %5 m³</translation>
         <translation>%1, %2</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1131"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1145"/>
         <source>The volumes were not available: no developed view or oblique view of the wall around this change.</source>
         <translation>Die Volumen waren nicht verfügbar: keine Abwicklung und keine Schrägansicht der Schachtwand um diese Veränderung.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1146"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1160"/>
         <source>Reason</source>
         <translation>Begründung</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1147"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1161"/>
         <source>Decided by</source>
         <translation>Entschieden von</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1156"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1170"/>
         <source>(no reason given)</source>
         <translation>(keine Begründung angegeben)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1162"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1176"/>
         <source>No change was rejected.</source>
         <translation>Es wurde keine Veränderung verworfen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1167"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1181"/>
         <source>Decisions without a change</source>
         <translation>Entscheidungen ohne Veränderung</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1168"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1182"/>
         <source>These decisions of the project match no change of the inspection (the detection was re-run or its parameters changed). They are not counted above.</source>
         <translation>Diese Entscheidungen des Projekts passen zu keiner Veränderung der Inspektion (die Erkennung wurde erneut ausgeführt oder ihre Parameter wurden geändert). Sie sind oben nicht mitgezählt.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1175"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1189"/>
         <source>Depth (m)</source>
         <translation>Teufe (m)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1194"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1208"/>
         <source>No decisions are recorded in an inspection folder: open it as a project, decide on every change, and make the report from the project to sign it.</source>
         <translation>In einem Inspektionsordner werden keine Entscheidungen erfasst: Zum Unterzeichnen den Ordner als Projekt öffnen, über jede Veränderung entscheiden und den Bericht aus dem Projekt erstellen.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1197"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1211"/>
         <source>I have examined the changes listed in this report. The decisions, actions and deadlines above are mine.</source>
         <translation>Ich habe die in diesem Bericht aufgeführten Veränderungen geprüft. Die obigen Entscheidungen, Maßnahmen und Fristen stammen von mir.</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1214"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1228"/>
         <source>Inspector (name)</source>
         <translation>Prüfer (Name)</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1215"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1229"/>
         <source>Date</source>
         <translation>Datum</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1216"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1230"/>
         <source>Signature</source>
         <translation>Unterschrift</translation>
     </message>
     <message>
-        <location filename="../ui/report/ReportPdf.cpp" line="1246"/>
+        <location filename="../ui/report/ReportPdf.cpp" line="1260"/>
         <source>Shaft inspection report: %1</source>
         <translation>Schachtprüfbericht: %1</translation>
     </message>

@@ -98,6 +98,11 @@ ReportAlignment readAlignment(const fs::path& path) {
     out.degenerate = static_cast<int>(num("degenerate"));
     out.converged = static_cast<int>(num("converged"));
     out.without_overlap = static_cast<int>(num("without_overlap"));
+    out.pooled = static_cast<int>(num("pooled"));
+  }
+  if (const auto it = doc.find("parameters"); it != doc.end() && it->is_object()) {
+    const auto k = it->find("pool_m");
+    if (k != it->end() && k->is_number()) out.pool_m = k->get<double>();
   }
   return out;
 }

@@ -53,6 +53,8 @@ struct ReportAlignment {
   double max_correction_m = 0, max_correction_deg = 0;
   double final_correction_m = 0, final_correction_deg = 0;
   int degenerate = 0, converged = 0, without_overlap = 0;
+  int pooled = 0;     // profile frames aligned together with their neighbours (optional key)
+  double pool_m = 0;  // ... with those within pool_m / 2 of travel (parameters.pool_m)
 };
 
 // A change and the decision on it.

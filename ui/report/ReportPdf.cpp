@@ -738,6 +738,20 @@ class Writer {
                  metres(a.max_correction_m, 3), degrees(a.max_correction_deg, 2),
                  millimetres(a.median_rms_m)),
         c.font(10));
+    if (a.pooled > 0) {
+      const QString reach = metres(0.5 * a.pool_m, 2);
+      c.paragraph(static_cast<std::size_t>(a.pooled) >= a.frames.size()
+                      ? ReportPdf::tr("The frames were profiles, too thin along the shaft to be "
+                                      "registered alone; each was registered together with the "
+                                      "frames within %1 of it.")
+                            .arg(reach)
+                      : ReportPdf::tr("%1 of the frames were profiles, too thin along the shaft "
+                                      "to be registered alone; each was registered together "
+                                      "with the frames within %2 of it.")
+                            .arg(a.pooled)
+                            .arg(reach),
+                  c.font(10));
+    }
 
     PlotSeries horizontal{ReportPdf::tr("horizontal |Δx, Δy|"), QColor(31, 119, 180), {}};
     PlotSeries vertical{ReportPdf::tr("vertical Δz"), QColor(214, 39, 40), {}, true};
