@@ -45,12 +45,8 @@ AlignmentSummary summarise(const std::vector<FrameCorrection>& frames, double se
 // How far the measured points reach along the sensor's z axis, about which a profiler turns
 // (centralSpan; 0 without points).
 double extentAlongSensorZ(const Measurements& m) {
-  const std::size_t stride = std::max<std::size_t>(1, m.size() / 4000);
-  std::vector<float> along;
-  along.reserve(m.size() / stride + 1);
-  for (std::size_t i = 0; i < m.size(); i += stride)
-    along.push_back(m.point(i).z());
-  return centralSpan(along);
+  return sampledCentralSpan(m.size(), [&](std::size_t i) { return double{m.point(i).z()}; })
+      .value_or(0);
 }
 
 struct PooledFrame {

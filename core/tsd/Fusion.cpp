@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -40,13 +42,12 @@ PointsProjection choosePointsProjection(const Campaign& campaign) {
   const double spacing = frameSpacing(campaign, middle);
   if (!(spacing > 0)) return PointsProjection::CubeMap;
   const PointCloud cloud = readFramePoints(campaign, middle);
-  const std::size_t stride = std::max<std::size_t>(1, cloud.size() / 4000);
-  std::vector<float> along;  // the sensor's z axis, about which a profiler turns
-  for (std::size_t i = 0; i < cloud.size(); i += stride)
-    if (cloud.points[i].allFinite()) along.push_back(cloud.points[i].z());
-  if (along.empty()) return PointsProjection::CubeMap;
-  return static_cast<double>(centralSpan(along)) < 0.5 * spacing ? PointsProjection::Cylindrical
-                                                                 : PointsProjection::CubeMap;
+  // Along the sensor's z axis, about which a profiler turns; points not finite are skipped.
+  const std::optional<double> span = sampledCentralSpan(cloud.size(), [&](std::size_t i) {
+    const Eigen::Vector3f& p = cloud.points[i];
+    return p.allFinite() ? double{p.z()} : std::numeric_limits<double>::quiet_NaN();
+  });
+  return span && *span < 0.5 * spacing ? PointsProjection::Cylindrical : PointsProjection::CubeMap;
 }
 
 FuseConfig resolveProjection(FuseConfig config, const Campaign& campaign) {

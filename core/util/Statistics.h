@@ -1,7 +1,9 @@
 #pragma once
 // Small robust statistics shared by the alignment, the change detection and the reports.
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 namespace sw {
@@ -29,6 +31,22 @@ T percentile(std::vector<T> v, double q) {
 template <typename T>
 T centralSpan(const std::vector<T>& v) {
   return percentile(v, 0.95) - percentile(v, 0.05);
+}
+
+// centralSpan of the finite values among value(i), i < n, taken evenly from at most `samples`
+// of them: how far a frame's points reach along one axis, without reading all of a large frame.
+// nullopt when none is finite.
+template <class Value>
+std::optional<double> sampledCentralSpan(std::size_t n, Value&& value, std::size_t samples = 4000) {
+  const std::size_t stride = std::max<std::size_t>(1, n / std::max<std::size_t>(samples, 1));
+  std::vector<double> values;
+  values.reserve(n / stride + 1);
+  for (std::size_t i = 0; i < n; i += stride) {
+    const double v = value(i);
+    if (std::isfinite(v)) values.push_back(v);
+  }
+  if (values.empty()) return std::nullopt;
+  return centralSpan(values);
 }
 
 }  // namespace sw
