@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
@@ -223,6 +224,25 @@ Pose resetAlong(const Pose& T, const Vector6d& e, const PosePrior& prior,
   return applyIncrement(-(xi.dot(e) / e.squaredNorm()) * e, pivot, T);
 }
 
+// T with the rotation it gained over `from` reduced to its turn about `up` (the twist of the
+// swing-twist decomposition), the points at `pivot` staying where they are: the roll and pitch of
+// `from` are kept exactly, its heading and position are T's.
+Pose keepingTiltOf(const Pose& from, const Pose& T, const Eigen::Vector3d& up,
+                   const Eigen::Vector3d& pivot) {
+  const Eigen::Vector3d u = up.normalized();
+  const Eigen::Quaterniond gained(Eigen::Matrix3d(T.linear() * from.linear().transpose()));
+  Eigen::Quaterniond twist(gained.w(), 0, 0, 0);
+  twist.vec() = gained.vec().dot(u) * u;
+  // Only a half turn about a level axis has no twist at all; it keeps `from`'s rotation.
+  twist = twist.norm() > 1e-12 ? twist.normalized() : Eigen::Quaterniond::Identity();
+  const Eigen::Matrix3d R = twist.toRotationMatrix() * from.linear();
+  const Eigen::Matrix3d R_turn = R * T.linear().transpose();  // from T's rotation to the kept one
+  Pose out = T;
+  out.linear() = R;
+  out.translation() = R_turn * (T.translation() - pivot) + pivot;
+  return out;
+}
+
 }  // namespace
 
 void FrameAlignConfig::validate() const {
@@ -251,7 +271,11 @@ FrameAlignment alignFrame(const RaycastIndex& model_index, const Measurements& m
                           const PosePrior& prior, const FrameAlignConfig& config) {
   const TsdVolume& model = model_index.volume();
   config.validate();
-  MotionBasis basis = config.hold_tilt ? motionHoldingTilt(config.up_world) : fullMotion();
+  // All six directions are solved for even when the tilt is held, which the result then has
+  // (keepingTiltOf): the reference's shear is taken up by a tilt, not by the heading (header).
+  // The constraint is reported for the directions the result has.
+  MotionBasis basis = fullMotion();
+  MotionBasis result_basis = config.hold_tilt ? motionHoldingTilt(config.up_world) : fullMotion();
   const double min_cos = std::cos(config.max_incidence_deg * std::numbers::pi / 180);
   FrameAlignment out;
   out.T_world_sensor = prior.T_world_sensor;
@@ -308,14 +332,17 @@ FrameAlignment alignFrame(const RaycastIndex& model_index, const Measurements& m
         out.axis_shift_held = true;
         T = resetAlong(T, found.shift, prior, lever.pivot);
         basis = withoutDirection(basis, found.shift);
+        result_basis = withoutDirection(result_basis, found.shift);
       }
       if (!found.turn_constrained) {
         out.axis_turn_held = true;
         T = resetAlong(T, found.turn, prior, lever.pivot);
         basis = withoutDirection(basis, found.turn);
+        result_basis = withoutDirection(result_basis, found.turn);
       }
     }
   }
+  if (config.hold_tilt) T = keepingTiltOf(prior.T_world_sensor, T, config.up_world, lever.pivot);
   out.T_world_sensor = T;
   out.kernel_width_m = width;
 
@@ -335,7 +362,7 @@ FrameAlignment alignFrame(const RaycastIndex& model_index, const Measurements& m
   out.rms_m = inliers > 0 ? std::sqrt(sq / static_cast<double>(inliers)) : 0;
   out.noise_sigma_m = sigma;
   const NormalEquations eq = accumulatePointToPlane(matches, T, lever.pivot, width);
-  out.constraint = analyseConstraint(eq, sigma, prior, lever.radius_m, basis);
+  out.constraint = analyseConstraint(eq, sigma, prior, lever.radius_m, result_basis);
   if (inliers < config.min_matches) out.converged = false;
   return out;
 }

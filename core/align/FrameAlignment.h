@@ -30,7 +30,10 @@ struct FrameAlignConfig {
   // Keep the frame's roll and pitch and correct only position and heading. Navigation systems
   // measure tilt against gravity, so it does not drift, while position and heading do (METHOD.md).
   // A reference fused from drifting poses is sheared: its walls lean by the drift rate (0.2
-  // degrees for 4 mm per metre), and a frame free to tilt would lean with them.
+  // degrees for 4 mm per metre), and a frame free to tilt would lean with them. So all six
+  // directions are solved for, and the result keeps the heading and position found and the
+  // prior's tilt. Solving with the tilt fixed instead would make the heading take up the shear
+  // wherever the shaft's axis is not plumb (half a degree at a tilt of 9 degrees).
   bool hold_tilt = true;
   Eigen::Vector3d up_world = Eigen::Vector3d::UnitZ();
   int max_iterations = 12;  // Gauss-Newton iterations per stage

@@ -172,8 +172,9 @@ TEST(CampaignAlignment, FeaturelessCylinderDoesNotSlideAlongTheAxis) {
 // A profiler's rings, 3 cm apart: one ring alone says nothing about where along the shaft it is,
 // and little about its heading in a round shaft. Aligned together with the rings within 0.25 m
 // either side (the default pool), they are held to about a centimetre along the axis and a
-// tenth of a degree of heading; each ring alone turned by up to 0.6 degrees (measured
-// 2026-12-24). Both campaigns are fused as profiles (the automatic projection picks the
+// tenth of a degree of heading (measured 2026-12-24: 6.8 mm, 0.096 degrees); each ring alone
+// was twice as far off on both counts (13.5 mm, 0.18 degrees; 0.6 degrees while the solve kept
+// the tilt fixed). Both campaigns are fused as profiles (the automatic projection picks the
 // cylindrical one for rings).
 TEST(CampaignAlignment, ProfilerRingsAreAlignedWithTheirNeighbours) {
   sim::SimConfig config = sim::presetConfig("demo", 1);
@@ -195,7 +196,32 @@ TEST(CampaignAlignment, ProfilerRingsAreAlignedWithTheirNeighbours) {
   alone.pool_m = 0;
   const AlignedScene single = test::simulateAndAlign(config, "profiler, each ring alone", alone);
   EXPECT_EQ(single.result.summary.pooled, 0u);
-  EXPECT_GT(single.after.max_deg, 3 * pooled.after.max_deg);
+  EXPECT_GT(single.after.max_deg, 1.5 * pooled.after.max_deg);
+  EXPECT_GT(single.after.max_m, 1.5 * pooled.after.max_m);
+}
+
+// Where the shaft leans, the reference's shear must not turn the heading. The reference drifts
+// (4 mm a metre sideways), so its walls lean by 0.23 degrees; a frame solved with its tilt fixed
+// took that up with its heading wherever the axis was not plumb: 0.57 degrees off where this
+// meander tilts the sensors by 9 degrees (measured 2026-12-24 on 25 m; 0.50 degrees on these
+// 14 m, against 0.07 now). The tilt is
+// now solved for and then set back to the navigation's (FrameAlignConfig::hold_tilt).
+TEST(CampaignAlignment, TheHeadingHoldsWhereTheShaftLeans) {
+  sim::SimConfig config = sim::presetConfig("demo", 1);
+  config.meander_amplitude_m = 0.5;
+  config.meander_wavelength_m = 10;
+  config.shaft_length_m = 14;
+  const AlignedScene a = test::simulateAndAlign(config, "demo meandering by 0.5 m in 10 m");
+  EXPECT_GT(a.before.max_deg, 0.5);
+  EXPECT_LT(a.after.max_deg, 0.15);
+  EXPECT_LT(a.after.max_m, 0.02);
+  // The poses keep the navigation's tilt: the corrections turn about the vertical only.
+  // Each sensor axis keeps its angle to the vertical.
+  for (const FrameCorrection& f : a.result.frames)
+    for (int axis = 0; axis < 3; ++axis)
+      EXPECT_NEAR(f.T_world_sensor_corrected.linear()(2, axis),
+                  f.T_world_sensor_estimated.linear()(2, axis), 1e-9)
+          << "frame " << f.index << ", axis " << axis;
 }
 
 // Gains and losses in the current campaign are outliers to the registration: the aligned poses
