@@ -116,9 +116,9 @@ struct SearchOutcome {
 // Grid search over a shift along and a turn about the least constrained translation of `data`
 // (the shaft axis), each step moving the points by the same distance, scored by the points'
 // truncated distances in the model. The pose moves only to a candidate that is significantly
-// and clearly better than the start; a featureless stretch scores alike everywhere. Then the
-// cost at one and two steps either side of the chosen pose tells whether each direction is
-// constrained at all.
+// and clearly better than the start; a featureless stretch scores alike everywhere. Then, along
+// a direction the search did not move in, the cost at one and two steps either side of the
+// chosen pose tells whether the frame constrains it at all.
 SearchOutcome searchWeakDirections(const TsdVolume& model, const Measurements& measurements,
                                    const NormalEquations& data, const Lever& lever, const Pose& T,
                                    const FrameAlignConfig& config, double extent_m) {
@@ -189,8 +189,11 @@ SearchOutcome searchWeakDirections(const TsdVolume& model, const Measurements& m
   auto constrained = [&](double da, double db) {
     return worseOn(-1, da, db) && worseOn(1, da, db);
   };
-  out.shift_constrained = constrained(step, 0);
-  out.turn_constrained = constrained(0, step);
+  // A direction along which the search moved to a clearly better candidate is constrained by
+  // the frame even when that candidate's neighbours do not confirm a minimum: holding it at the
+  // prior would give the gain away (a first frame 12 cm off along the axis stayed there).
+  out.shift_constrained = a != 0 || constrained(step, 0);
+  out.turn_constrained = b != 0 || constrained(0, step);
   return out;
 }
 
