@@ -204,8 +204,8 @@ TEST(CampaignAlignment, ProfilerRingsAreAlignedWithTheirNeighbours) {
 // (4 mm a metre sideways), so its walls lean by 0.23 degrees; a frame solved with its tilt fixed
 // took that up with its heading wherever the axis was not plumb: 0.57 degrees off where this
 // meander tilts the sensors by 9 degrees (measured 2026-12-24 on 25 m; 0.50 degrees on these
-// 14 m, against 0.07 now). The tilt is
-// now solved for and then set back to the navigation's (FrameAlignConfig::hold_tilt).
+// 14 m, against 0.07 now). The tilt is now solved for and then set back to the navigation's
+// (FrameAlignConfig::hold_tilt).
 TEST(CampaignAlignment, TheHeadingHoldsWhereTheShaftLeans) {
   sim::SimConfig config = sim::presetConfig("demo", 1);
   config.meander_amplitude_m = 0.5;
@@ -215,8 +215,7 @@ TEST(CampaignAlignment, TheHeadingHoldsWhereTheShaftLeans) {
   EXPECT_GT(a.before.max_deg, 0.5);
   EXPECT_LT(a.after.max_deg, 0.15);
   EXPECT_LT(a.after.max_m, 0.02);
-  // The poses keep the navigation's tilt: the corrections turn about the vertical only.
-  // Each sensor axis keeps its angle to the vertical.
+  // The poses keep the navigation's tilt: each sensor axis keeps its angle to the vertical.
   for (const FrameCorrection& f : a.result.frames)
     for (int axis = 0; axis < 3; ++axis)
       EXPECT_NEAR(f.T_world_sensor_corrected.linear()(2, axis),
