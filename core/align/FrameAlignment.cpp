@@ -31,6 +31,15 @@ Measurements thinned(const Measurements& all, std::size_t max_rays) {
   return m;
 }
 
+// The measured points (sensor frame) of thinned(all, max_points).
+std::vector<Eigen::Vector3f> thinnedPoints(const Measurements& all, std::size_t max_points) {
+  const Measurements sample = thinned(all, max_points);
+  std::vector<Eigen::Vector3f> points(sample.size());
+  for (std::size_t i = 0; i < sample.size(); ++i)
+    points[i] = sample.point(i);
+  return points;
+}
+
 // Pairs each measurement whose ray hits the model with the plane there; with window > 0 each
 // ray is marched only within `window` of its measured range. `cast` is scratch memory.
 std::vector<PlaneMatch> associate(const RaycastIndex& model, const Measurements& m,
@@ -125,10 +134,7 @@ SearchOutcome searchWeakDirections(const TsdVolume& model, const Measurements& m
   SearchOutcome out;
   out.T_world_sensor = T;
 
-  const Measurements sample = thinned(measurements, config.search_points);
-  std::vector<Eigen::Vector3f> points(sample.size());
-  for (std::size_t i = 0; i < sample.size(); ++i)
-    points[i] = sample.point(i);
+  const std::vector<Eigen::Vector3f> points = thinnedPoints(measurements, config.search_points);
   // Wall normals are perpendicular to the shaft axis, so it is the least constrained translation.
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(data.H.bottomRightCorner<3, 3>());
   const Eigen::Vector3d axis = eig.eigenvectors().col(0);
@@ -162,11 +168,33 @@ SearchOutcome searchWeakDirections(const TsdVolume& model, const Measurements& m
     grid[static_cast<std::size_t>(k)] = compare(base, c);
   });
   const auto centre = static_cast<std::size_t>(n * side + n);
+  // `base_cost` is the start's, compare(base, base).cost.
+  auto clearlyBetter = [&](const Comparison& c, double base_cost) {
+    return c.gain_sigmas > config.search_significance &&
+           c.cost < (1 - config.search_min_gain) * base_cost;
+  };
   std::size_t best = centre;
-  for (std::size_t k = 0; k < grid.size(); ++k) {
-    const bool clearly_better = grid[k].gain_sigmas > config.search_significance &&
-                                grid[k].cost < (1 - config.search_min_gain) * grid[centre].cost;
-    if (clearly_better && grid[k].cost < grid[best].cost) best = k;
+  for (std::size_t k = 0; k < grid.size(); ++k)
+    if (clearlyBetter(grid[k], grid[centre].cost) && grid[k].cost < grid[best].cost) best = k;
+  if (best == centre) {
+    // Axial features (a bunton's faces) are a few percent of the points, so a pose 5 cm better
+    // may fall short of the significance on the grid's sample alone: the grid's lowest candidate
+    // is judged again on four times as many points.
+    const auto lowest = static_cast<std::size_t>(
+        std::min_element(grid.begin(), grid.end(),
+                         [](const Comparison& x, const Comparison& y) { return x.cost < y.cost; }) -
+        grid.begin());
+    if (lowest != centre && grid[lowest].cost < (1 - config.search_min_gain) * grid[centre].cost) {
+      const std::vector<Eigen::Vector3f> check =
+          thinnedPoints(measurements, 4 * config.search_points);
+      std::vector<double> check_base, check_lowest;
+      fieldCosts(model, check, T, check_base);
+      const int k = static_cast<int>(lowest);
+      fieldCosts(model, check, poseAt(T, (k / side - n) * step, (k % side - n) * step),
+                 check_lowest);
+      if (clearlyBetter(compare(check_base, check_lowest), compare(check_base, check_base).cost))
+        best = lowest;
+    }
   }
   const double a = (static_cast<int>(best) / side - n) * step;
   const double b = (static_cast<int>(best) % side - n) * step;
