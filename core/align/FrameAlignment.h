@@ -64,9 +64,11 @@ struct FrameAlignConfig {
   std::size_t search_after_stage = 1;
   std::size_t search_points = 1500;
   // The search moves the pose only to a candidate whose cost is lower than the starting pose's by
-  // this fraction and by this many standard errors of the point-by-point differences. A
-  // direction along which no neighbour of the chosen pose scores that much worse is not
-  // constrained by the frame: it is held at the prior's value for the remaining stages.
+  // this fraction and by this many standard errors of the point-by-point differences (on
+  // search_points, or for the grid's lowest candidate when none passed, on four times as many).
+  // A direction the search did not move along, and along which no neighbour of the chosen pose
+  // scores that much worse, is not constrained by the frame: it is held at the prior's value for
+  // the remaining stages.
   double search_min_gain = 0.1;
   double search_significance = 5;
   // Fewer matches than this in a stage leave the pose where the prior puts it.
