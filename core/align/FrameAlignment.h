@@ -89,7 +89,7 @@ struct FrameAlignment {
   bool converged = false;        // the last stage ended on a small step, with enough inliers
   Constraint constraint;         // at the aligned pose, last stage
   double search_moved_m = 0;     // how far the search moved the points, in directions not held
-  bool axis_shift_held = false;  // the search found no minimum along the axis: held at the prior
+  bool axis_shift_held = false;  // the search neither moved nor found a minimum along the axis
   bool axis_turn_held = false;   // ... nor about it
   bool degenerate() const {
     return axis_shift_held || axis_turn_held || constraint.weak_directions > 0;
