@@ -159,19 +159,24 @@ SearchOutcome searchWeakDirections(const TsdVolume& model, const Measurements& m
   auto poseAt = [&](const Pose& from, double a, double b) {
     return applyIncrement(a * out.shift + b * out.turn, lever.pivot, from);
   };
+  // Grid cell k: its shift and turn from the start (how far they move the points, metres).
+  auto shiftOf = [&](std::size_t k) { return (static_cast<int>(k) / side - n) * step; };
+  auto turnOf = [&](std::size_t k) { return (static_cast<int>(k) % side - n) * step; };
   std::vector<double> base;
   fieldCosts(model, points, T, base);
   std::vector<Comparison> grid(static_cast<std::size_t>(side * side));
-  tbb::parallel_for(0, side * side, [&](int k) {
+  tbb::parallel_for(std::size_t{0}, grid.size(), [&](std::size_t k) {
     std::vector<double> c;
-    fieldCosts(model, points, poseAt(T, (k / side - n) * step, (k % side - n) * step), c);
-    grid[static_cast<std::size_t>(k)] = compare(base, c);
+    fieldCosts(model, points, poseAt(T, shiftOf(k), turnOf(k)), c);
+    grid[k] = compare(base, c);
   });
   const auto centre = static_cast<std::size_t>(n * side + n);
   // `base_cost` is the start's, compare(base, base).cost.
+  auto muchLower = [&](double cost, double base_cost) {
+    return cost < (1 - config.search_min_gain) * base_cost;
+  };
   auto clearlyBetter = [&](const Comparison& c, double base_cost) {
-    return c.gain_sigmas > config.search_significance &&
-           c.cost < (1 - config.search_min_gain) * base_cost;
+    return c.gain_sigmas > config.search_significance && muchLower(c.cost, base_cost);
   };
   std::size_t best = centre;
   for (std::size_t k = 0; k < grid.size(); ++k)
@@ -184,20 +189,18 @@ SearchOutcome searchWeakDirections(const TsdVolume& model, const Measurements& m
         std::min_element(grid.begin(), grid.end(),
                          [](const Comparison& x, const Comparison& y) { return x.cost < y.cost; }) -
         grid.begin());
-    if (lowest != centre && grid[lowest].cost < (1 - config.search_min_gain) * grid[centre].cost) {
+    if (lowest != centre && muchLower(grid[lowest].cost, grid[centre].cost)) {
       const std::vector<Eigen::Vector3f> check =
           thinnedPoints(measurements, 4 * config.search_points);
       std::vector<double> check_base, check_lowest;
       fieldCosts(model, check, T, check_base);
-      const int k = static_cast<int>(lowest);
-      fieldCosts(model, check, poseAt(T, (k / side - n) * step, (k % side - n) * step),
-                 check_lowest);
+      fieldCosts(model, check, poseAt(T, shiftOf(lowest), turnOf(lowest)), check_lowest);
       if (clearlyBetter(compare(check_base, check_lowest), compare(check_base, check_base).cost))
         best = lowest;
     }
   }
-  const double a = (static_cast<int>(best) / side - n) * step;
-  const double b = (static_cast<int>(best) % side - n) * step;
+  const double a = shiftOf(best);
+  const double b = turnOf(best);
   out.shift_m = a;
   out.turn_m = b;
   out.T_world_sensor = poseAt(T, a, b);

@@ -25,8 +25,7 @@ int runFuse(const std::vector<std::string>& args, Progress& progress) {
         "points campaigns: auto (default: cylindrical for profiles), cube-map or cylindrical"},
        {"--slice-height", "M",
         "cylindrical projection: slice height (voxel size; for profiles, 1.2 times the distance "
-        "between "
-        "frames)"},
+        "between frames)"},
        {"--color", "", "also fuse the colour of the points"}},
       1, 1);
   FuseConfig config;
