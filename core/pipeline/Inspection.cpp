@@ -8,7 +8,9 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
+#include <stdexcept>
 #include <system_error>
 
 #include "core/align/AlignmentFile.h"
@@ -42,7 +44,25 @@ __attribute__((format(printf, 1, 2))) std::string formatText(const char* format,
   return line;
 }
 
-constexpr const char* kSteps[] = {"reference", "align", "current", "changes"};
+// The steps in order, each with the revision of its method: the date of the last change to the
+// code that gives the same inputs and parameters other outputs. A revision is part of its step's
+// fingerprint and recorded beside it in inspect.json, so that resuming a folder made by an older
+// build redoes that step, and the ones after it, and says why. Bump it with any such change
+// (the fusion's for both volume steps).
+struct StepMethod {
+  const char* step;
+  const char* method;
+};
+constexpr StepMethod kSteps[] = {{"reference", "fusion 2026-12-24"},
+                                 {"align", "alignment 2026-12-24"},
+                                 {"current", "fusion 2026-12-24"},
+                                 {"changes", "detection 2026-12-24"}};
+
+std::string methodOf(const std::string& step) {
+  for (const StepMethod& s : kSteps)
+    if (step == s.step) return s.method;
+  throw std::logic_error("inspect: no step " + step);
+}
 
 std::string readTextFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -68,6 +88,12 @@ const char* projectionNote(const Campaign& campaign, PointsProjection projection
 std::string fingerprint(const std::string& text) {
   const auto bytes = std::as_bytes(std::span(text.data(), text.size()));
   return hex(crc32c(bytes), crc32c(bytes, 0x9E3779B9u));
+}
+
+// A step's fingerprint: of its name, its method's revision and `inputs`, the text of its inputs
+// and parameters (with the fingerprint of the step before it).
+std::string stepFingerprint(const std::string& step, const std::string& inputs) {
+  return fingerprint(step + " " + methodOf(step) + "\n" + inputs);
 }
 
 // What identifies a campaign's content without reading gigabytes of frames: its campaign.json
@@ -118,19 +144,28 @@ class InspectDirectory {
 
   const fs::path& dir() const { return dir_; }
 
-  bool done(const char* step, const std::string& fp) const {
+  // nullopt when `step` is recorded with this fingerprint and method and its outputs exist: it
+  // is kept. Else why it must be done (again): "" for a step not recorded (a first run, or an
+  // earlier step was redone).
+  std::optional<std::string> whyRedo(const char* step, const std::string& fp) const {
     const json& steps = record_["steps"];
-    return steps.contains(step) && steps[step].is_object() &&
-           steps[step].value("fingerprint", "") == fp;
+    if (!steps.contains(step) || !steps[step].is_object()) return "";
+    const std::string method = steps[step].value("method", "");
+    if (method != methodOf(step))
+      return "made by an earlier method (" + (method.empty() ? "not recorded" : method) + "; now " +
+             methodOf(step) + ")";
+    if (steps[step].value("fingerprint", "") != fp) return "its inputs or parameters changed";
+    if (!outputsExist(step)) return "its outputs are missing";
+    return std::nullopt;
   }
   // Forgets `step` and every later one and removes their outputs.
   void invalidateFrom(const char* step) {
     bool later = false;
-    for (const char* s : kSteps) {
-      later = later || std::string(s) == step;
+    for (const StepMethod& s : kSteps) {
+      later = later || std::string(s.step) == step;
       if (!later) continue;
-      record_["steps"].erase(s);
-      for (const fs::path& p : outputsOf(s)) {
+      record_["steps"].erase(s.step);
+      for (const fs::path& p : outputsOf(s.step)) {
         std::error_code ec;
         fs::remove_all(p, ec);
       }
@@ -138,7 +173,7 @@ class InspectDirectory {
     save();
   }
   void finish(const char* step, const std::string& fp) {
-    record_["steps"][step] = {{"fingerprint", fp}};
+    record_["steps"][step] = {{"fingerprint", fp}, {"method", methodOf(step)}};
     save();
   }
 
@@ -162,16 +197,17 @@ class InspectDirectory {
   json record_ = json::object();
 };
 
-// Runs `step` unless it is recorded with this fingerprint; returns whether it ran.
+// Runs `step` unless it is recorded with this fingerprint and method and its outputs exist.
 template <class Run>
 void runStep(InspectDirectory& dir, const char* step, const std::string& fp,
              std::vector<InspectionStep>& steps, Progress& progress, Run&& run) {
   progress.checkCancel();
   InspectionStep done{step, false, 0};
-  if (dir.done(step, fp) && dir.outputsExist(step)) {
+  if (const std::optional<std::string> why = dir.whyRedo(step, fp); !why) {
     logInfo(std::string(step) + ": up to date, kept");
     done.kept = true;
   } else {
+    if (!why->empty()) logInfo(std::string(step) + ": redone, " + *why);
     const auto t0 = std::chrono::steady_clock::now();
     dir.invalidateFrom(step);
     run();
@@ -298,21 +334,16 @@ InspectionResult runInspection(const InspectionConfig& config, Progress& progres
   std::snprintf(params, sizeof params, "voxel %.17g truncation %.17g free %.17g projection %s",
                 v.voxel_size_m, v.truncation_m, v.free_space_m,
                 toString(reference_fuse.projection));
-  const std::string fp_reference = fingerprint(std::string("reference\n") + params + "\n" +
-                                               campaignIdentity(reference_path, reference));
-  // The current's projection is named only where it differs from the reference's, so that the
-  // fingerprints of inspections made when both always shared one stay as they were.
-  const std::string current_projection =
-      align.fuse.projection == reference_fuse.projection
-          ? std::string()
-          : std::string("projection ") + toString(align.fuse.projection) + "\n";
+  const std::string fp_reference =
+      stepFingerprint("reference", params + ("\n" + campaignIdentity(reference_path, reference)));
   const std::string fp_align =
-      fingerprint("align " + fp_reference + "\n" + campaignIdentity(current_path, current) +
-                  (align.frame.hold_tilt ? "hold tilt\n" : "free tilt\n") + current_projection +
-                  formatText("pool %.17g\n", align.pool_m));
-  const std::string fp_current = fingerprint("current " + fp_align);
+      stepFingerprint("align", fp_reference + "\n" + campaignIdentity(current_path, current) +
+                                   (align.frame.hold_tilt ? "hold tilt\n" : "free tilt\n") +
+                                   "projection " + toString(align.fuse.projection) + "\n" +
+                                   formatText("pool %.17g\n", align.pool_m));
+  const std::string fp_current = stepFingerprint("current", fp_align);
   const std::string fp_changes =
-      fingerprint("changes " + fp_current + "\n" + changeParameterText(change));
+      stepFingerprint("changes", fp_current + "\n" + changeParameterText(change));
 
   runStep(dir, "reference", fp_reference, result.steps, progress, [&] {
     fs::create_directories(out / "volumes");

@@ -105,6 +105,38 @@ TEST_F(InspectCli, ResumesWhatIsDoneAndRedoesWhatChanged) {
   EXPECT_EQ(readJson(copy / "changes.json")["parameters"]["min_area_m2"], 0.3);
 }
 
+// A folder made by a build whose alignment method was older: the same inputs and parameters,
+// but the alignment and everything after it are redone, and the log says why.
+TEST_F(InspectCli, RedoesAStepMadeByAnEarlierMethod) {
+  ASSERT_EQ(inspected_.status, 0) << inspected_.err;
+  const fs::path copy = path("older-method");
+  fs::copy(out(), copy, fs::copy_options::recursive);
+  nlohmann::json record = readJson(copy / "inspect.json");
+  const std::string method = record["steps"]["align"]["method"];
+  EXPECT_EQ(method.rfind("alignment ", 0), 0u) << method;
+  record["steps"]["align"]["method"] = "alignment 2026-01-01";
+  test::writeFile(copy / "inspect.json", record.dump(1));
+  const CommandResult r = runCommand(inspectCommand(copy));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "reference: up to date, kept")) << r.err;
+  EXPECT_TRUE(contains(
+      r.err, "align: redone, made by an earlier method (alignment 2026-01-01; now " + method + ")"))
+      << r.err;
+  for (const char* step : {"align", "current", "changes"})
+    EXPECT_FALSE(contains(r.err, std::string(step) + ": up to date")) << r.err;
+  EXPECT_EQ(readJson(copy / "inspect.json")["steps"]["align"]["method"], method);
+  EXPECT_EQ(readJson(copy / "changes.json")["changes"],
+            readJson(out() / "changes.json")["changes"]);
+
+  // A folder from before methods were recorded has none: every step is redone.
+  record["steps"]["reference"].erase("method");
+  test::writeFile(copy / "inspect.json", record.dump(1));
+  const CommandResult old = runCommand(inspectCommand(copy));
+  ASSERT_EQ(old.status, 0) << old.err;
+  EXPECT_TRUE(contains(old.err, "reference: redone, made by an earlier method (not recorded"))
+      << old.err;
+}
+
 TEST_F(InspectCli, AFailedRunLeavesNoResultOfOtherInputs) {
   ASSERT_EQ(inspected_.status, 0) << inspected_.err;
   const fs::path copy = path("failed");
