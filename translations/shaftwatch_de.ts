@@ -207,7 +207,12 @@
         <translation>offen</translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ChangeBoxes.cpp" line="243"/>
+        <location filename="../ui/view3d/ChangeBoxes.cpp" line="246"/>
+        <source>D%1  %2, dismissed by the points, %3 m</source>
+        <translation>A%1  %2, von den Punkten aussortiert, %3 m</translation>
+    </message>
+    <message>
+        <location filename="../ui/view3d/ChangeBoxes.cpp" line="251"/>
         <source>#%1  %2, %3, %4 m</source>
         <translation>#%1  %2, %3, %4 m</translation>
     </message>
@@ -231,21 +236,22 @@
     </message>
     <message>
         <location filename="../ui/changes/ChangeListModel.cpp" line="175"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="177"/>
         <source>%1 mm</source>
         <translation>%1 mm</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="231"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="236"/>
         <source>Gain: material added to the shaft&apos;s free space</source>
         <translation>Zuwachs: Material im freien Schachtquerschnitt hinzugekommen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="232"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="237"/>
         <source>Loss: material removed from the wall</source>
         <translation>Abtrag: Material von der Schachtwand abgetragen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="234"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="239"/>
         <source>Footprint on the wall: %1 m²
 Box: %2 × %3 × %4 m
 Volume: %5 m³</source>
@@ -254,278 +260,299 @@ Hüllquader: %2 × %3 × %4 m
 Volumen: %5 m³</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="239"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="244"/>
         <source>Displacement of the wall: %1 mm (95th percentile), %2 mm on average</source>
         <translation>Abweichung der Schachtwand: %1 mm (95. Perzentil), im Mittel %2 mm</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="243"/>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="308"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="248"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="253"/>
+        <source>Stands out of the campaigns&apos; own points by %1 mm</source>
+        <translation>Hebt sich in den eigenen Punkten der Messungen um %1 mm ab</translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="255"/>
+        <source>Not checked against the campaigns&apos; points</source>
+        <translation>Nicht an den Punkten der Messungen geprüft</translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="257"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="328"/>
         <source>How far the change stands above the detection limit (0 to 1)</source>
         <translation>Wie deutlich die Veränderung über der Nachweisgrenze liegt (0 bis 1)</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="247"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="261"/>
         <source>Not assessed yet</source>
         <translation>Noch nicht bewertet</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="251"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="265"/>
         <source>No deadline</source>
         <translation>Keine Frist</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="252"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="266"/>
         <source>Overdue: the deadline %1 has passed</source>
         <translation>Überfällig: die Frist %1 ist verstrichen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="253"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="267"/>
         <source>To be done by %1</source>
         <translation>Zu erledigen bis %1</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="266"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="280"/>
         <source>ID</source>
         <translation>Nr.</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="268"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="282"/>
         <source>Depth</source>
         <translation>Teufe</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="270"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="284"/>
         <source>Bearing</source>
         <translation>Azimut</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="272"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="286"/>
         <source>Kind</source>
         <translation>Art</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="274"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="288"/>
         <source>Size</source>
         <translation>Größe</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="276"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="290"/>
         <source>Max. disp.</source>
         <translation>Max. Abw.</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="278"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="292"/>
+        <source>In points</source>
+        <translation>In Punkten</translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="294"/>
         <source>Score</source>
         <translation>Signifikanz</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="280"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="296"/>
         <source>Status</source>
         <translation>Status</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="282"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="298"/>
         <source>Severity</source>
         <translation>Schwere</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="284"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="300"/>
         <source>Action</source>
         <translation>Maßnahme</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="286"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="302"/>
         <source>Deadline</source>
         <translation>Frist</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="288"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="304"/>
         <source>Note</source>
         <translation>Notiz</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="296"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="312"/>
         <source>Change number, 1, 2, ... by depth</source>
         <translation>Nummer der Veränderung, 1, 2, ... nach Teufe</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="298"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="314"/>
         <source>Depth of the change&apos;s centre below the collar (m)</source>
         <translation>Teufe der Mitte der Veränderung unter Rasenhängebank (m)</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="300"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="316"/>
         <source>Bearing of the change about the shaft axis, clockwise from north (°)</source>
         <translation>Azimut der Veränderung um die Schachtachse, im Uhrzeigersinn ab Nord (°)</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="302"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="318"/>
         <source>Gain: material added to the shaft&apos;s free space; loss: material removed</source>
         <translation>Zuwachs: Material im freien Schachtquerschnitt hinzugekommen; Abtrag: Material abgetragen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="304"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="320"/>
         <source>Footprint on the wall (m²); the box extents are in the cell&apos;s tooltip</source>
         <translation>Fläche auf der Schachtwand (m²); die Maße des Hüllquaders stehen im Tooltip der Zelle</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="306"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="322"/>
         <source>Largest displacement of the wall (95th percentile, mm)</source>
         <translation>Größte Abweichung der Schachtwand (95. Perzentil, mm)</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="310"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="324"/>
+        <source>How far the change stands out of the campaigns&apos; own points (mm); one that stands out by less than the detection limit is dismissed</source>
+        <translation>Wie weit sich die Veränderung in den eigenen Punkten der Messungen abhebt (mm); unterhalb der Nachweisgrenze wird sie aussortiert</translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="330"/>
         <source>The inspector&apos;s decision: pending, confirmed or rejected</source>
         <translation>Entscheidung des Prüfers: offen, bestätigt oder verworfen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="312"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="332"/>
         <source>How urgent the finding is: low, medium, high or critical</source>
         <translation>Wie dringend der Befund ist: gering, mittel, hoch oder kritisch</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="314"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="334"/>
         <source>What is to be done about it</source>
         <translation>Was zu tun ist</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="316"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="336"/>
         <source>By when it is to be done (year-month-day); overdue ones in bold red</source>
         <translation>Bis wann es zu erledigen ist (Jahr-Monat-Tag); überfällige fett in Rot</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="318"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="338"/>
         <source>The inspector&apos;s note</source>
         <translation>Notiz des Prüfers</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="335"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="355"/>
         <source>Gain</source>
         <translation>Zuwachs</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="335"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="355"/>
         <source>Loss</source>
         <translation>Abtrag</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="341"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="361"/>
         <source>Confirmed</source>
         <translation>Bestätigt</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="343"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="363"/>
         <source>Rejected</source>
         <translation>Verworfen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="347"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="367"/>
         <source>Pending</source>
         <translation>Offen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="353"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="373"/>
         <source>Low</source>
         <comment>severity</comment>
         <translation>Gering</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="355"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="375"/>
         <source>Medium</source>
         <comment>severity</comment>
         <translation>Mittel</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="357"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="377"/>
         <source>High</source>
         <comment>severity</comment>
         <translation>Hoch</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="359"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="379"/>
         <source>Critical</source>
         <comment>severity</comment>
         <translation>Kritisch</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="363"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="383"/>
         <source>Not assessed</source>
         <comment>severity</comment>
         <translation>Nicht bewertet</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="383"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="403"/>
         <source>gain</source>
         <comment>within a sentence</comment>
         <translation>Zuwachs</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="384"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="404"/>
         <source>loss</source>
         <comment>within a sentence</comment>
         <translation>Abtrag</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="390"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="410"/>
         <source>confirmed</source>
         <comment>within a sentence</comment>
         <translation>bestätigt</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="392"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="412"/>
         <source>rejected</source>
         <comment>within a sentence</comment>
         <translation>verworfen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="396"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="416"/>
         <source>pending</source>
         <comment>within a sentence</comment>
         <translation>offen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="486"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="506"/>
         <source>Not reviewed yet</source>
         <translation>Noch nicht geprüft</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="488"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="508"/>
         <source>an unnamed inspector</source>
         <translation>einem unbekannten Prüfer</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="491"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="511"/>
         <source>%1 UTC</source>
         <translation>%1 UTC</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="495"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="515"/>
         <source>Confirmed by %1</source>
         <translation>Bestätigt von %1</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="496"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="516"/>
         <source>Confirmed by %1 on %2</source>
         <translation>Bestätigt von %1 am %2</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="498"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="518"/>
         <source>Rejected by %1</source>
         <translation>Verworfen von %1</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="498"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="518"/>
         <source>Rejected by %1 on %2</source>
         <translation>Verworfen von %1 am %2</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="502"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="522"/>
         <source>Pending; last edited by %1</source>
         <translation>Offen; zuletzt bearbeitet von %1</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="503"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="523"/>
         <source>Pending; last edited by %1 on %2</source>
         <translation>Offen; zuletzt bearbeitet von %1 am %2</translation>
     </message>
@@ -533,132 +560,132 @@ Volumen: %5 m³</translation>
 <context>
     <name>sw::ui::ChangeListPanel</name>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="348"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="355"/>
         <source>All kinds</source>
         <translation>Alle Arten</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="349"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="356"/>
         <source>Show gains, losses or both</source>
         <translation>Zuwachs, Abtrag oder beides anzeigen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="352"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="359"/>
         <source>Any status</source>
         <translation>Jeder Status</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="353"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="360"/>
         <source>Show the changes with this decision</source>
         <translation>Nur Veränderungen mit dieser Entscheidung anzeigen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="357"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="364"/>
         <source>Any severity</source>
         <translation>Jede Schwere</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="358"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="365"/>
         <source>Show the changes of this severity</source>
         <translation>Die Veränderungen dieser Schwere zeigen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="364"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="371"/>
         <source>Score ≥ </source>
         <translation>Signifikanz ≥ </translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="365"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="372"/>
         <source>Hide changes that stand less far above the detection limit</source>
         <translation>Veränderungen ausblenden, die weniger deutlich über der Nachweisgrenze liegen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="366"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="373"/>
         <source>Search notes</source>
         <translation>Notizen durchsuchen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="367"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="374"/>
         <source>Decision</source>
         <translation>Entscheidung</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="368"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="375"/>
         <source>Confirm (C)</source>
         <translation>Bestätigen (C)</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="369"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="376"/>
         <source>Confirm the selected change as a finding (C)</source>
         <translation>Ausgewählte Veränderung als Befund bestätigen (C)</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="370"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="377"/>
         <source>Reject (R)</source>
         <translation>Verwerfen (R)</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="371"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="378"/>
         <source>Reject the selected change: not a real change of the wall (R)</source>
         <translation>Ausgewählte Veränderung verwerfen: keine echte Veränderung der Schachtwand (R)</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="372"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="379"/>
         <source>&amp;Note:</source>
         <translation>&amp;Notiz:</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="373"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="380"/>
         <source>What was seen; Enter saves the note</source>
         <translation>Beobachtung; die Eingabetaste speichert die Notiz</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="374"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="381"/>
         <source>Severi&amp;ty:</source>
         <translation>Sch&amp;were:</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="375"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="382"/>
         <source>How urgent the finding is</source>
         <translation>Wie dringend der Befund ist</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="376"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="383"/>
         <source>Dead&amp;line:</source>
         <translation>&amp;Frist:</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="377"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="384"/>
         <source>Set a date by which the action is to be done</source>
         <translation>Ein Datum setzen, bis zu dem die Maßnahme zu erledigen ist</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="378"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="385"/>
         <source>By when the action is to be done (year-month-day)</source>
         <translation>Bis wann die Maßnahme zu erledigen ist (Jahr-Monat-Tag)</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="379"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="386"/>
         <source>&amp;Action:</source>
         <translation>&amp;Maßnahme:</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="380"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="387"/>
         <source>What is to be done; Enter saves it</source>
         <translation>Was zu tun ist; die Eingabetaste speichert es</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="381"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="388"/>
         <source>Hide this message</source>
         <translation>Diese Meldung ausblenden</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="402"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="409"/>
         <source>Cannot open the changes: %1</source>
         <translation>Die Veränderungen können nicht geöffnet werden: %1</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="544"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="560"/>
         <source>%n change(s)</source>
         <translation>
             <numerusform>%n Veränderung</numerusform>
@@ -666,7 +693,7 @@ Volumen: %5 m³</translation>
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="545"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="561"/>
         <source>%1 of %n shown</source>
         <translation>
             <numerusform>%1 von %n angezeigt</numerusform>
@@ -674,62 +701,67 @@ Volumen: %5 m³</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="546"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="562"/>
         <source>No changes</source>
         <translation>Keine Veränderungen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="547"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="563"/>
         <source>%1: %2 confirmed, %3 rejected, %4 pending</source>
         <translation>%1: %2 bestätigt, %3 verworfen, %4 offen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="575"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="592"/>
+        <source>A dismissed change takes no decision: it is not counted as a change</source>
+        <translation>Eine aussortierte Veränderung wird nicht entschieden: Sie zählt nicht als Veränderung</translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="594"/>
         <source>No changes loaded</source>
         <translation>Keine Veränderungen geladen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="576"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="595"/>
         <source>Select a change in the list to review it</source>
         <translation>Zum Prüfen eine Veränderung in der Liste auswählen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="589"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="608"/>
         <source>Change %1: %2 at %3 m, bearing %4°</source>
         <translation>Veränderung %1: %2 in %3 m Teufe, Azimut %4°</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="625"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="644"/>
         <source>Confirm change %1</source>
         <translation>Bestätigen von Veränderung %1</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="626"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="645"/>
         <source>Reject change %1</source>
         <translation>Verwerfen von Veränderung %1</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="702"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="721"/>
         <source>Edit the note of change %1</source>
         <translation>Bearbeiten der Notiz zu Veränderung %1</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="712"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="731"/>
         <source>Edit the action of change %1</source>
         <translation>Maßnahme der Veränderung %1 ändern</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="721"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="740"/>
         <source>Set the severity of change %1</source>
         <translation>Schwere der Veränderung %1 setzen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="732"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="751"/>
         <source>Remove the deadline of change %1</source>
         <translation>Frist der Veränderung %1 entfernen</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="733"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="752"/>
         <source>Set the deadline of change %1</source>
         <translation>Frist der Veränderung %1 setzen</translation>
     </message>
@@ -896,6 +928,24 @@ Volumen: %5 m³</translation>
         <location filename="../ui/developed/DevelopedViewWidget.cpp" line="667"/>
         <source>Point at the wall for bearing, depth and displacement; click an outline to select its change.</source>
         <translation>Mauszeiger auf der Schachtwand zeigt Azimut, Teufe und Abweichung; ein Klick auf einen Umriss wählt dessen Veränderung aus.</translation>
+    </message>
+</context>
+<context>
+    <name>sw::ui::DismissedPanel</name>
+    <message>
+        <location filename="../ui/changes/DismissedPanel.cpp" line="132"/>
+        <source>Dismissed by the campaigns&apos; points (%1)</source>
+        <translation>Von den Punkten der Messungen aussortiert (%1)</translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/DismissedPanel.cpp" line="134"/>
+        <source>Show the changes of the volumes that the campaigns&apos; own points do not show</source>
+        <translation>Die Veränderungen der Volumen zeigen, die die eigenen Punkte der Messungen nicht zeigen</translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/DismissedPanel.cpp" line="137"/>
+        <source>These differ between the volumes, but the surveys&apos; own points stand out by less than the detection limit there, so they are not counted as changes. Select one to look at it.</source>
+        <translation>Hier unterscheiden sich die Volumen, aber die eigenen Punkte der Messungen heben sich dort um weniger als die Nachweisgrenze ab; darum zählen sie nicht als Veränderungen. Zum Ansehen eine auswählen.</translation>
     </message>
 </context>
 <context>
@@ -1161,7 +1211,7 @@ Volumen: %5 m³</translation>
 <context>
     <name>sw::ui::MainWindow</name>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="726"/>
+        <location filename="../ui/MainWindow.cpp" line="784"/>
         <source>%n dismissed by the campaigns&apos; points</source>
         <translation>
             <numerusform>%n durch die Punkte der Messungen aussortiert</numerusform>
@@ -1169,12 +1219,12 @@ Volumen: %5 m³</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="476"/>
+        <location filename="../ui/MainWindow.cpp" line="479"/>
         <source>Dismissed by the check against the campaigns&apos; points: a %1 at %2 m, bearing %3°, %4 mm in the volumes but %5 mm in the points</source>
         <translation>Durch die Prüfung an den Punkten der Messungen aussortiert: %1 bei %2 m, Richtung %3°, %4 mm in den Volumen, aber %5 mm in den Punkten</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="85"/>
+        <location filename="../ui/MainWindow.cpp" line="86"/>
         <source>%1 (%n frame(s))</source>
         <translation>
             <numerusform>%1 (%n Aufnahme)</numerusform>
@@ -1389,297 +1439,297 @@ Volumen: %5 m³</translation>
         <translation>Bericht geschrieben: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="303"/>
+        <location filename="../ui/MainWindow.cpp" line="306"/>
         <source>Slices</source>
         <translation>Schnitte</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="304"/>
+        <location filename="../ui/MainWindow.cpp" line="307"/>
         <source>Developed view</source>
         <translation>Abwicklung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="305"/>
+        <location filename="../ui/MainWindow.cpp" line="308"/>
         <source>Changes</source>
         <translation>Veränderungen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="306"/>
+        <location filename="../ui/MainWindow.cpp" line="309"/>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="307"/>
+        <location filename="../ui/MainWindow.cpp" line="310"/>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="308"/>
+        <location filename="../ui/MainWindow.cpp" line="311"/>
         <source>Open &amp;recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="309"/>
+        <location filename="../ui/MainWindow.cpp" line="312"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="310"/>
+        <location filename="../ui/MainWindow.cpp" line="313"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="311"/>
+        <location filename="../ui/MainWindow.cpp" line="314"/>
         <source>&amp;Inspection</source>
         <translation>&amp;Inspektion</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="312"/>
+        <location filename="../ui/MainWindow.cpp" line="315"/>
         <source>&amp;Help</source>
         <translation>&amp;Hilfe</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="313"/>
+        <location filename="../ui/MainWindow.cpp" line="316"/>
         <source>Open &amp;reference campaign...</source>
         <translation>&amp;Referenzmessung öffnen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="314"/>
+        <location filename="../ui/MainWindow.cpp" line="317"/>
         <source>The earlier campaign: the shaft as it was</source>
         <translation>Die frühere Messkampagne: der Schacht im Ausgangszustand</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="315"/>
+        <location filename="../ui/MainWindow.cpp" line="318"/>
         <source>Open &amp;current campaign...</source>
         <translation>&amp;Folgemessung öffnen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="316"/>
+        <location filename="../ui/MainWindow.cpp" line="319"/>
         <source>The later campaign, compared with the reference</source>
         <translation>Die spätere Messkampagne, die mit der Referenzmessung verglichen wird</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="317"/>
+        <location filename="../ui/MainWindow.cpp" line="320"/>
         <source>Open &amp;inspection results...</source>
         <translation>&amp;Inspektionsergebnisse öffnen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="318"/>
+        <location filename="../ui/MainWindow.cpp" line="321"/>
         <source>A folder written by an earlier inspection</source>
         <translation>Ein Ordner mit den Ergebnissen einer früheren Inspektion</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="319"/>
+        <location filename="../ui/MainWindow.cpp" line="322"/>
         <source>&amp;Run inspection</source>
         <translation>Inspektion &amp;starten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="320"/>
+        <location filename="../ui/MainWindow.cpp" line="323"/>
         <source>Fuse, align and compare the two campaigns (F5)</source>
         <translation>Die beiden Messkampagnen fusionieren, ausrichten und vergleichen (F5)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="321"/>
+        <location filename="../ui/MainWindow.cpp" line="324"/>
         <source>&amp;Cancel</source>
         <translation>&amp;Abbrechen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="322"/>
+        <location filename="../ui/MainWindow.cpp" line="325"/>
         <source>&amp;Settings...</source>
         <translation>&amp;Einstellungen...</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="323"/>
+        <location filename="../ui/MainWindow.cpp" line="326"/>
         <source>&amp;Quit</source>
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="324"/>
+        <location filename="../ui/MainWindow.cpp" line="327"/>
         <source>&amp;Undo decision</source>
         <translation>Entscheidung &amp;rückgängig machen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="325"/>
+        <location filename="../ui/MainWindow.cpp" line="328"/>
         <source>&amp;Redo decision</source>
         <translation>Entscheidung &amp;wiederholen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="326"/>
+        <location filename="../ui/MainWindow.cpp" line="329"/>
         <source>&amp;Fit all</source>
         <translation>&amp;Gesamtansicht</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="327"/>
+        <location filename="../ui/MainWindow.cpp" line="330"/>
         <source>Look &amp;down the shaft</source>
         <translation>Blick von &amp;oben</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="328"/>
+        <location filename="../ui/MainWindow.cpp" line="331"/>
         <source>Look at the &amp;selection</source>
         <translation>Zur &amp;Auswahl</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="329"/>
+        <location filename="../ui/MainWindow.cpp" line="332"/>
         <source>&amp;About ShaftWatch</source>
         <translation>&amp;Über ShaftWatch</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="345"/>
+        <location filename="../ui/MainWindow.cpp" line="348"/>
         <source>Opened the %1 campaign %2</source>
         <translation>%1 geöffnet: %2</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="346"/>
+        <location filename="../ui/MainWindow.cpp" line="349"/>
         <source>reference</source>
         <translation>Referenzmessung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="346"/>
+        <location filename="../ui/MainWindow.cpp" line="349"/>
         <source>current</source>
         <translation>Folgemessung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="354"/>
+        <location filename="../ui/MainWindow.cpp" line="357"/>
         <source>Opening the campaign</source>
         <translation>Öffnen der Messkampagne</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="361"/>
+        <location filename="../ui/MainWindow.cpp" line="364"/>
         <source>Reference campaign</source>
         <translation>Referenzmessung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="361"/>
+        <location filename="../ui/MainWindow.cpp" line="364"/>
         <source>Current campaign</source>
         <translation>Folgemessung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="366"/>
+        <location filename="../ui/MainWindow.cpp" line="369"/>
         <source>Inspection results</source>
         <translation>Inspektionsergebnisse</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="390"/>
+        <location filename="../ui/MainWindow.cpp" line="393"/>
         <source>Run inspection</source>
         <translation>Inspektion starten</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="391"/>
+        <location filename="../ui/MainWindow.cpp" line="394"/>
         <source>Open a reference and a current campaign first.</source>
         <translation>Bitte zuerst eine Referenzmessung und eine Folgemessung öffnen.</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="400"/>
+        <location filename="../ui/MainWindow.cpp" line="403"/>
         <source>Inspection results go to %1</source>
         <translation>Die Inspektionsergebnisse werden in %1 gespeichert</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="404"/>
+        <location filename="../ui/MainWindow.cpp" line="407"/>
         <source>Running the inspection</source>
         <translation>Inspektion</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="412"/>
+        <location filename="../ui/MainWindow.cpp" line="415"/>
         <source>Loading the results</source>
         <translation>Laden der Ergebnisse</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="419"/>
+        <location filename="../ui/MainWindow.cpp" line="422"/>
         <source>Loading the inspection</source>
         <translation>Laden der Inspektion</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="469"/>
+        <location filename="../ui/MainWindow.cpp" line="472"/>
         <source>Opening the change list</source>
         <translation>Öffnen der Veränderungsliste</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="487"/>
+        <location filename="../ui/MainWindow.cpp" line="490"/>
         <source>The developed view needs both volumes of a finished inspection.</source>
         <translation>Die Abwicklung benötigt beide Volumen einer abgeschlossenen Inspektion.</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="587"/>
+        <location filename="../ui/MainWindow.cpp" line="645"/>
         <source>About ShaftWatch</source>
         <translation>Über ShaftWatch</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="588"/>
+        <location filename="../ui/MainWindow.cpp" line="646"/>
         <source>&lt;h3&gt;ShaftWatch %1&lt;/h3&gt;&lt;p&gt;Change detection in vertical mine shafts: two measurement campaigns are fused into truncated signed distance volumes, the later one is aligned to the earlier one, and the shaft wall is compared slice by slice.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;ShaftWatch %1&lt;/h3&gt;&lt;p&gt;Veränderungserkennung in seigeren Schächten: Zwei Messkampagnen werden zu trunkierten vorzeichenbehafteten Distanzvolumen fusioniert, die spätere wird auf die frühere ausgerichtet, und die Schachtwand wird Schnitt für Schnitt verglichen.&lt;/p&gt;</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="604"/>
-        <location filename="../ui/MainWindow.cpp" line="674"/>
+        <location filename="../ui/MainWindow.cpp" line="662"/>
+        <location filename="../ui/MainWindow.cpp" line="732"/>
         <location filename="../ui/MainWindowProject.cpp" line="166"/>
         <location filename="../ui/MainWindowProject.cpp" line="167"/>
         <source>Open project</source>
         <translation>Projekt öffnen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="621"/>
-        <location filename="../ui/MainWindow.cpp" line="631"/>
+        <location filename="../ui/MainWindow.cpp" line="679"/>
+        <location filename="../ui/MainWindow.cpp" line="689"/>
         <source>Quit ShaftWatch</source>
         <translation>ShaftWatch beenden</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="622"/>
+        <location filename="../ui/MainWindow.cpp" line="680"/>
         <source>%1 is still running. Cancel it and quit? Steps already finished are kept and are not redone next time.</source>
         <translation>%1 läuft noch. Abbrechen und beenden? Bereits abgeschlossene Schritte bleiben erhalten und werden beim nächsten Mal nicht wiederholt.</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="657"/>
+        <location filename="../ui/MainWindow.cpp" line="715"/>
         <source>Project %1</source>
         <translation>Projekt %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="659"/>
-        <location filename="../ui/MainWindow.cpp" line="701"/>
+        <location filename="../ui/MainWindow.cpp" line="717"/>
+        <location filename="../ui/MainWindow.cpp" line="759"/>
         <source>Inspection %1</source>
         <translation>Inspektion %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="661"/>
+        <location filename="../ui/MainWindow.cpp" line="719"/>
         <source>%1 and %2</source>
         <translation>%1 und %2</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="704"/>
+        <location filename="../ui/MainWindow.cpp" line="762"/>
         <source>Reference: %1</source>
         <translation>Referenzmessung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="706"/>
+        <location filename="../ui/MainWindow.cpp" line="764"/>
         <source>shaft %1 m to %2 m (%3 m)</source>
         <translation>Schacht %1 bis %2 m (%3 m)</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="709"/>
+        <location filename="../ui/MainWindow.cpp" line="767"/>
         <source>No reference</source>
         <translation>Keine Referenzmessung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="712"/>
+        <location filename="../ui/MainWindow.cpp" line="770"/>
         <source>Current: %1</source>
         <translation>Folgemessung: %1</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="714"/>
+        <location filename="../ui/MainWindow.cpp" line="772"/>
         <source>no current</source>
         <translation>keine Folgemessung</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="717"/>
+        <location filename="../ui/MainWindow.cpp" line="775"/>
         <source>voxel %1 mm</source>
         <translation>Voxel %1 mm</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="719"/>
+        <location filename="../ui/MainWindow.cpp" line="777"/>
         <source>volume %1 m to %2 m</source>
         <translation>Volumen %1 bis %2 m</translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="723"/>
+        <location filename="../ui/MainWindow.cpp" line="781"/>
         <source>%n change(s)</source>
         <translation>
             <numerusform>%n Veränderung</numerusform>
@@ -1687,12 +1737,12 @@ Volumen: %5 m³</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="729"/>
+        <location filename="../ui/MainWindow.cpp" line="787"/>
         <source>not compared yet</source>
         <translation>noch nicht verglichen</translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="731"/>
+        <location filename="../ui/MainWindow.cpp" line="789"/>
         <source>voxel %1 mm (settings)</source>
         <translation>Voxel %1 mm (Einstellungen)</translation>
     </message>
@@ -2785,17 +2835,17 @@ Volumen: %5 m³</translation>
         </translation>
     </message>
     <message>
-        <location filename="../ui/changes/ReviewStore.cpp" line="190"/>
+        <location filename="../ui/changes/ReviewStore.cpp" line="192"/>
         <source>No changes are open, so there are no decisions to save.</source>
         <translation>Es sind keine Veränderungen geöffnet, daher gibt es keine Entscheidungen zu speichern.</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ReviewStore.cpp" line="195"/>
+        <location filename="../ui/changes/ReviewStore.cpp" line="197"/>
         <source>Cannot keep the earlier decisions: %1 cannot be copied to %2.</source>
         <translation>Die früheren Entscheidungen können nicht aufbewahrt werden: %1 lässt sich nicht nach %2 kopieren.</translation>
     </message>
     <message>
-        <location filename="../ui/changes/ReviewStore.cpp" line="203"/>
+        <location filename="../ui/changes/ReviewStore.cpp" line="205"/>
         <source>Cannot save the decisions to %1: %2</source>
         <translation>Die Entscheidungen können nicht in %1 gespeichert werden: %2</translation>
     </message>
@@ -3068,7 +3118,7 @@ Volumen: %5 m³</translation>
     </message>
     <message>
         <location filename="../ui/slice/SliceViewer.cpp" line="223"/>
-        <location filename="../ui/slice/SliceViewer.cpp" line="320"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="333"/>
         <source>Loading…</source>
         <translation>Wird geladen…</translation>
     </message>
@@ -3078,196 +3128,196 @@ Volumen: %5 m³</translation>
         <translation>Keine Daten in dieser Teufe</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="425"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="438"/>
         <source>%1 m</source>
         <translation>%1 m</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="426"/>
-        <location filename="../ui/slice/SliceViewer.cpp" line="770"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="439"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="795"/>
         <source>%1 cm</source>
         <translation>%1 cm</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="429"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="442"/>
         <source>Scale</source>
         <translation>Maßstab</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="448"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="461"/>
         <source>N</source>
         <translation>N</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="452"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="465"/>
         <source>north up, east right</source>
         <translation>Nord oben, Ost rechts</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="465"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="478"/>
         <source>Signed distance to the wall</source>
         <translation>Abstand zur Wand (±)</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="466"/>
-        <location filename="../ui/slice/SliceViewer.cpp" line="828"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="479"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="853"/>
         <source>unobserved</source>
         <translation>nicht erfasst</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="467"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="480"/>
         <source>%1%2 mm rock</source>
         <translation>%1%2 mm Gebirge</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="468"/>
-        <location filename="../ui/slice/SliceViewer.cpp" line="484"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="481"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="497"/>
         <source>%1%2 mm</source>
         <translation>%1%2 mm</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="469"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="482"/>
         <source>wall</source>
         <translation>Wand</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="470"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="483"/>
         <source>free +%1 mm</source>
         <translation>frei +%1 mm</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="471"/>
-        <location filename="../ui/slice/SliceViewer.cpp" line="487"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="484"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="500"/>
         <source>+%1 mm</source>
         <translation>+%1 mm</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="481"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="494"/>
         <source>Current %1 reference, where both saw the voxel</source>
         <translation>Folge %1 Referenz (von beiden erfasst)</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="482"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="495"/>
         <source>not in both</source>
         <translation>nicht in beiden</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="483"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="496"/>
         <source>%1%2 mm gain</source>
         <translation>%1%2 mm Zuwachs</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="486"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="499"/>
         <source>loss +%1 mm</source>
         <translation>Abtrag +%1 mm</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="590"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="603"/>
         <source> m</source>
         <translation> m</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="591"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="604"/>
         <source>Depth below the collar</source>
         <translation>Teufe unter Rasenhängebank</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="592"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="605"/>
         <source>&amp;Depth:</source>
         <translation>&amp;Teufe:</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="593"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="606"/>
         <source>&amp;Fit</source>
         <translation>&amp;Einpassen</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="594"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="607"/>
         <source>Show the whole shaft cross-section (double-click a pane)</source>
         <translation>Den ganzen Schachtquerschnitt zeigen (Doppelklick in ein Bild)</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="782"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="807"/>
         <source>Depth</source>
         <translation>Teufe</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="767"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="792"/>
         <source>Depth %1 m</source>
         <translation>Teufe %1 m</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="768"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="793"/>
         <source>No volume</source>
         <translation>Kein Volumen</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="771"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="796"/>
         <source>%1 mm</source>
         <translation>%1 mm</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="772"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="797"/>
         <source>Wheel, %1%2: 1 layer (%3)  ·  PgUp/PgDn: %4 layers (%5 m)  ·  Ctrl+wheel: zoom  ·  drag: pan</source>
         <translation>Mausrad, %1%2: 1 Schicht (%3)  ·  Bild↑/Bild↓: %4 Schichten (%5 m)  ·  Strg+Mausrad: Zoom  ·  Ziehen: Verschieben</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="780"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="805"/>
         <source>Depth %1 to %2 m</source>
         <translation>Teufe %1 bis %2 m</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="817"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="842"/>
         <source>Point at a pane for the values under the cursor.</source>
         <translation>Mauszeiger auf ein Bild zeigt die Werte an dieser Stelle.</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="822"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="847"/>
         <source>x %1 m, y %2 m</source>
         <translation>x %1 m, y %2 m</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="825"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="850"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="831"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="856"/>
         <source> (truncated)</source>
         <translation> (trunkiert)</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="835"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="860"/>
         <source>reference %1</source>
         <translation>Referenzmessung %1</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="839"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="864"/>
         <source>current %1</source>
         <translation>Folgemessung %1</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="844"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="869"/>
         <source>not seen by both</source>
         <translation>nicht in beiden erfasst</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="846"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="871"/>
         <source> (gain)</source>
         <translation> (Zuwachs)</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="846"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="871"/>
         <source> (loss)</source>
         <translation> (Abtrag)</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="847"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="872"/>
         <source>difference %1</source>
         <translation>Differenz %1</translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="849"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="874"/>
         <source>change %1</source>
         <translation>Veränderung %1</translation>
     </message>

@@ -207,7 +207,12 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/view3d/ChangeBoxes.cpp" line="243"/>
+        <location filename="../ui/view3d/ChangeBoxes.cpp" line="246"/>
+        <source>D%1  %2, dismissed by the points, %3 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/view3d/ChangeBoxes.cpp" line="251"/>
         <source>#%1  %2, %3, %4 m</source>
         <translation type="unfinished"></translation>
     </message>
@@ -231,299 +236,321 @@
     </message>
     <message>
         <location filename="../ui/changes/ChangeListModel.cpp" line="175"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="177"/>
         <source>%1 mm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="231"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="236"/>
         <source>Gain: material added to the shaft&apos;s free space</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="232"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="237"/>
         <source>Loss: material removed from the wall</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="234"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="239"/>
         <source>Footprint on the wall: %1 m²
 Box: %2 × %3 × %4 m
 Volume: %5 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="239"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="244"/>
         <source>Displacement of the wall: %1 mm (95th percentile), %2 mm on average</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="243"/>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="308"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="248"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="253"/>
+        <source>Stands out of the campaigns&apos; own points by %1 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="255"/>
+        <source>Not checked against the campaigns&apos; points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="257"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="328"/>
         <source>How far the change stands above the detection limit (0 to 1)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="247"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="261"/>
         <source>Not assessed yet</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="251"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="265"/>
         <source>No deadline</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="252"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="266"/>
         <source>Overdue: the deadline %1 has passed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="253"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="267"/>
         <source>To be done by %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="266"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="280"/>
         <source>ID</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="268"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="282"/>
         <source>Depth</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="270"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="284"/>
         <source>Bearing</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="272"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="286"/>
         <source>Kind</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="274"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="288"/>
         <source>Size</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="276"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="290"/>
         <source>Max. disp.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="278"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="292"/>
+        <source>In points</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="294"/>
         <source>Score</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="280"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="296"/>
         <source>Status</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="282"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="298"/>
         <source>Severity</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="284"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="300"/>
         <source>Action</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="286"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="302"/>
         <source>Deadline</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="288"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="304"/>
         <source>Note</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="296"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="312"/>
         <source>Change number, 1, 2, ... by depth</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="298"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="314"/>
         <source>Depth of the change&apos;s centre below the collar (m)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="300"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="316"/>
         <source>Bearing of the change about the shaft axis, clockwise from north (°)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="302"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="318"/>
         <source>Gain: material added to the shaft&apos;s free space; loss: material removed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="304"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="320"/>
         <source>Footprint on the wall (m²); the box extents are in the cell&apos;s tooltip</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="306"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="322"/>
         <source>Largest displacement of the wall (95th percentile, mm)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="310"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="324"/>
+        <source>How far the change stands out of the campaigns&apos; own points (mm); one that stands out by less than the detection limit is dismissed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="330"/>
         <source>The inspector&apos;s decision: pending, confirmed or rejected</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="312"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="332"/>
         <source>How urgent the finding is: low, medium, high or critical</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="314"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="334"/>
         <source>What is to be done about it</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="316"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="336"/>
         <source>By when it is to be done (year-month-day); overdue ones in bold red</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="318"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="338"/>
         <source>The inspector&apos;s note</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="335"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="355"/>
         <source>Gain</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="335"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="355"/>
         <source>Loss</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="341"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="361"/>
         <source>Confirmed</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="343"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="363"/>
         <source>Rejected</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="347"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="367"/>
         <source>Pending</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="353"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="373"/>
         <source>Low</source>
         <comment>severity</comment>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="355"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="375"/>
         <source>Medium</source>
         <comment>severity</comment>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="357"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="377"/>
         <source>High</source>
         <comment>severity</comment>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="359"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="379"/>
         <source>Critical</source>
         <comment>severity</comment>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="363"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="383"/>
         <source>Not assessed</source>
         <comment>severity</comment>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="383"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="403"/>
         <source>gain</source>
         <comment>within a sentence</comment>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="384"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="404"/>
         <source>loss</source>
         <comment>within a sentence</comment>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="390"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="410"/>
         <source>confirmed</source>
         <comment>within a sentence</comment>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="392"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="412"/>
         <source>rejected</source>
         <comment>within a sentence</comment>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="396"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="416"/>
         <source>pending</source>
         <comment>within a sentence</comment>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="486"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="506"/>
         <source>Not reviewed yet</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="488"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="508"/>
         <source>an unnamed inspector</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="491"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="511"/>
         <source>%1 UTC</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="495"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="515"/>
         <source>Confirmed by %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="496"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="516"/>
         <source>Confirmed by %1 on %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="498"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="518"/>
         <source>Rejected by %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="498"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="518"/>
         <source>Rejected by %1 on %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="502"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="522"/>
         <source>Pending; last edited by %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListModel.cpp" line="503"/>
+        <location filename="../ui/changes/ChangeListModel.cpp" line="523"/>
         <source>Pending; last edited by %1 on %2</source>
         <translation type="unfinished"></translation>
     </message>
@@ -531,132 +558,132 @@ Volume: %5 m³</source>
 <context>
     <name>sw::ui::ChangeListPanel</name>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="348"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="355"/>
         <source>All kinds</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="349"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="356"/>
         <source>Show gains, losses or both</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="352"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="359"/>
         <source>Any status</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="353"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="360"/>
         <source>Show the changes with this decision</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="357"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="364"/>
         <source>Any severity</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="358"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="365"/>
         <source>Show the changes of this severity</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="364"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="371"/>
         <source>Score ≥ </source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="365"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="372"/>
         <source>Hide changes that stand less far above the detection limit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="366"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="373"/>
         <source>Search notes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="367"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="374"/>
         <source>Decision</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="368"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="375"/>
         <source>Confirm (C)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="369"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="376"/>
         <source>Confirm the selected change as a finding (C)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="370"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="377"/>
         <source>Reject (R)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="371"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="378"/>
         <source>Reject the selected change: not a real change of the wall (R)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="372"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="379"/>
         <source>&amp;Note:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="373"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="380"/>
         <source>What was seen; Enter saves the note</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="374"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="381"/>
         <source>Severi&amp;ty:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="375"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="382"/>
         <source>How urgent the finding is</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="376"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="383"/>
         <source>Dead&amp;line:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="377"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="384"/>
         <source>Set a date by which the action is to be done</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="378"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="385"/>
         <source>By when the action is to be done (year-month-day)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="379"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="386"/>
         <source>&amp;Action:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="380"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="387"/>
         <source>What is to be done; Enter saves it</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="381"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="388"/>
         <source>Hide this message</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="402"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="409"/>
         <source>Cannot open the changes: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="544"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="560"/>
         <source>%n change(s)</source>
         <translation>
             <numerusform>%n change</numerusform>
@@ -664,7 +691,7 @@ Volume: %5 m³</source>
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="545"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="561"/>
         <source>%1 of %n shown</source>
         <translation>
             <numerusform>%1 of %n shown</numerusform>
@@ -672,62 +699,67 @@ Volume: %5 m³</source>
         </translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="546"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="562"/>
         <source>No changes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="547"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="563"/>
         <source>%1: %2 confirmed, %3 rejected, %4 pending</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="575"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="592"/>
+        <source>A dismissed change takes no decision: it is not counted as a change</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="594"/>
         <source>No changes loaded</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="576"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="595"/>
         <source>Select a change in the list to review it</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="589"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="608"/>
         <source>Change %1: %2 at %3 m, bearing %4°</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="625"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="644"/>
         <source>Confirm change %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="626"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="645"/>
         <source>Reject change %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="702"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="721"/>
         <source>Edit the note of change %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="712"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="731"/>
         <source>Edit the action of change %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="721"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="740"/>
         <source>Set the severity of change %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="732"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="751"/>
         <source>Remove the deadline of change %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ChangeListPanel.cpp" line="733"/>
+        <location filename="../ui/changes/ChangeListPanel.cpp" line="752"/>
         <source>Set the deadline of change %1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -893,6 +925,24 @@ Volume: %5 m³</source>
     <message>
         <location filename="../ui/developed/DevelopedViewWidget.cpp" line="667"/>
         <source>Point at the wall for bearing, depth and displacement; click an outline to select its change.</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>sw::ui::DismissedPanel</name>
+    <message>
+        <location filename="../ui/changes/DismissedPanel.cpp" line="132"/>
+        <source>Dismissed by the campaigns&apos; points (%1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/DismissedPanel.cpp" line="134"/>
+        <source>Show the changes of the volumes that the campaigns&apos; own points do not show</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <location filename="../ui/changes/DismissedPanel.cpp" line="137"/>
+        <source>These differ between the volumes, but the surveys&apos; own points stand out by less than the detection limit there, so they are not counted as changes. Select one to look at it.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -1159,7 +1209,7 @@ Volume: %5 m³</source>
 <context>
     <name>sw::ui::MainWindow</name>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="85"/>
+        <location filename="../ui/MainWindow.cpp" line="86"/>
         <source>%1 (%n frame(s))</source>
         <translation>
             <numerusform>%1 (%n frame)</numerusform>
@@ -1374,302 +1424,302 @@ Volume: %5 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="303"/>
+        <location filename="../ui/MainWindow.cpp" line="306"/>
         <source>Slices</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="304"/>
+        <location filename="../ui/MainWindow.cpp" line="307"/>
         <source>Developed view</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="305"/>
+        <location filename="../ui/MainWindow.cpp" line="308"/>
         <source>Changes</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="306"/>
+        <location filename="../ui/MainWindow.cpp" line="309"/>
         <source>Log</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="307"/>
+        <location filename="../ui/MainWindow.cpp" line="310"/>
         <source>&amp;File</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="308"/>
+        <location filename="../ui/MainWindow.cpp" line="311"/>
         <source>Open &amp;recent</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="309"/>
+        <location filename="../ui/MainWindow.cpp" line="312"/>
         <source>&amp;Edit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="310"/>
+        <location filename="../ui/MainWindow.cpp" line="313"/>
         <source>&amp;View</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="311"/>
+        <location filename="../ui/MainWindow.cpp" line="314"/>
         <source>&amp;Inspection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="312"/>
+        <location filename="../ui/MainWindow.cpp" line="315"/>
         <source>&amp;Help</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="313"/>
+        <location filename="../ui/MainWindow.cpp" line="316"/>
         <source>Open &amp;reference campaign...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="314"/>
+        <location filename="../ui/MainWindow.cpp" line="317"/>
         <source>The earlier campaign: the shaft as it was</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="315"/>
+        <location filename="../ui/MainWindow.cpp" line="318"/>
         <source>Open &amp;current campaign...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="316"/>
+        <location filename="../ui/MainWindow.cpp" line="319"/>
         <source>The later campaign, compared with the reference</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="317"/>
+        <location filename="../ui/MainWindow.cpp" line="320"/>
         <source>Open &amp;inspection results...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="318"/>
+        <location filename="../ui/MainWindow.cpp" line="321"/>
         <source>A folder written by an earlier inspection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="319"/>
+        <location filename="../ui/MainWindow.cpp" line="322"/>
         <source>&amp;Run inspection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="320"/>
+        <location filename="../ui/MainWindow.cpp" line="323"/>
         <source>Fuse, align and compare the two campaigns (F5)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="321"/>
+        <location filename="../ui/MainWindow.cpp" line="324"/>
         <source>&amp;Cancel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="322"/>
+        <location filename="../ui/MainWindow.cpp" line="325"/>
         <source>&amp;Settings...</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="323"/>
+        <location filename="../ui/MainWindow.cpp" line="326"/>
         <source>&amp;Quit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="324"/>
+        <location filename="../ui/MainWindow.cpp" line="327"/>
         <source>&amp;Undo decision</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="325"/>
+        <location filename="../ui/MainWindow.cpp" line="328"/>
         <source>&amp;Redo decision</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="326"/>
+        <location filename="../ui/MainWindow.cpp" line="329"/>
         <source>&amp;Fit all</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="327"/>
+        <location filename="../ui/MainWindow.cpp" line="330"/>
         <source>Look &amp;down the shaft</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="328"/>
+        <location filename="../ui/MainWindow.cpp" line="331"/>
         <source>Look at the &amp;selection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="329"/>
+        <location filename="../ui/MainWindow.cpp" line="332"/>
         <source>&amp;About ShaftWatch</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="345"/>
+        <location filename="../ui/MainWindow.cpp" line="348"/>
         <source>Opened the %1 campaign %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="346"/>
+        <location filename="../ui/MainWindow.cpp" line="349"/>
         <source>reference</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="346"/>
+        <location filename="../ui/MainWindow.cpp" line="349"/>
         <source>current</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="354"/>
+        <location filename="../ui/MainWindow.cpp" line="357"/>
         <source>Opening the campaign</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="361"/>
+        <location filename="../ui/MainWindow.cpp" line="364"/>
         <source>Reference campaign</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="361"/>
+        <location filename="../ui/MainWindow.cpp" line="364"/>
         <source>Current campaign</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="366"/>
+        <location filename="../ui/MainWindow.cpp" line="369"/>
         <source>Inspection results</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="390"/>
+        <location filename="../ui/MainWindow.cpp" line="393"/>
         <source>Run inspection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="391"/>
+        <location filename="../ui/MainWindow.cpp" line="394"/>
         <source>Open a reference and a current campaign first.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="400"/>
+        <location filename="../ui/MainWindow.cpp" line="403"/>
         <source>Inspection results go to %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="404"/>
+        <location filename="../ui/MainWindow.cpp" line="407"/>
         <source>Running the inspection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="412"/>
+        <location filename="../ui/MainWindow.cpp" line="415"/>
         <source>Loading the results</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="419"/>
+        <location filename="../ui/MainWindow.cpp" line="422"/>
         <source>Loading the inspection</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="469"/>
+        <location filename="../ui/MainWindow.cpp" line="472"/>
         <source>Opening the change list</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="476"/>
+        <location filename="../ui/MainWindow.cpp" line="479"/>
         <source>Dismissed by the check against the campaigns&apos; points: a %1 at %2 m, bearing %3°, %4 mm in the volumes but %5 mm in the points</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="487"/>
+        <location filename="../ui/MainWindow.cpp" line="490"/>
         <source>The developed view needs both volumes of a finished inspection.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="587"/>
+        <location filename="../ui/MainWindow.cpp" line="645"/>
         <source>About ShaftWatch</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="588"/>
+        <location filename="../ui/MainWindow.cpp" line="646"/>
         <source>&lt;h3&gt;ShaftWatch %1&lt;/h3&gt;&lt;p&gt;Change detection in vertical mine shafts: two measurement campaigns are fused into truncated signed distance volumes, the later one is aligned to the earlier one, and the shaft wall is compared slice by slice.&lt;/p&gt;</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="604"/>
-        <location filename="../ui/MainWindow.cpp" line="674"/>
+        <location filename="../ui/MainWindow.cpp" line="662"/>
+        <location filename="../ui/MainWindow.cpp" line="732"/>
         <location filename="../ui/MainWindowProject.cpp" line="166"/>
         <location filename="../ui/MainWindowProject.cpp" line="167"/>
         <source>Open project</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="621"/>
-        <location filename="../ui/MainWindow.cpp" line="631"/>
+        <location filename="../ui/MainWindow.cpp" line="679"/>
+        <location filename="../ui/MainWindow.cpp" line="689"/>
         <source>Quit ShaftWatch</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="622"/>
+        <location filename="../ui/MainWindow.cpp" line="680"/>
         <source>%1 is still running. Cancel it and quit? Steps already finished are kept and are not redone next time.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="657"/>
+        <location filename="../ui/MainWindow.cpp" line="715"/>
         <source>Project %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="659"/>
-        <location filename="../ui/MainWindow.cpp" line="701"/>
+        <location filename="../ui/MainWindow.cpp" line="717"/>
+        <location filename="../ui/MainWindow.cpp" line="759"/>
         <source>Inspection %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="661"/>
+        <location filename="../ui/MainWindow.cpp" line="719"/>
         <source>%1 and %2</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="704"/>
+        <location filename="../ui/MainWindow.cpp" line="762"/>
         <source>Reference: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="706"/>
+        <location filename="../ui/MainWindow.cpp" line="764"/>
         <source>shaft %1 m to %2 m (%3 m)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="709"/>
+        <location filename="../ui/MainWindow.cpp" line="767"/>
         <source>No reference</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="712"/>
+        <location filename="../ui/MainWindow.cpp" line="770"/>
         <source>Current: %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="714"/>
+        <location filename="../ui/MainWindow.cpp" line="772"/>
         <source>no current</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="717"/>
+        <location filename="../ui/MainWindow.cpp" line="775"/>
         <source>voxel %1 mm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="719"/>
+        <location filename="../ui/MainWindow.cpp" line="777"/>
         <source>volume %1 m to %2 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="723"/>
+        <location filename="../ui/MainWindow.cpp" line="781"/>
         <source>%n change(s)</source>
         <translation>
             <numerusform>%n change</numerusform>
@@ -1677,7 +1727,7 @@ Volume: %5 m³</source>
         </translation>
     </message>
     <message numerus="yes">
-        <location filename="../ui/MainWindow.cpp" line="726"/>
+        <location filename="../ui/MainWindow.cpp" line="784"/>
         <source>%n dismissed by the campaigns&apos; points</source>
         <translation type="unfinished">
             <numerusform></numerusform>
@@ -1685,12 +1735,12 @@ Volume: %5 m³</source>
         </translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="729"/>
+        <location filename="../ui/MainWindow.cpp" line="787"/>
         <source>not compared yet</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/MainWindow.cpp" line="731"/>
+        <location filename="../ui/MainWindow.cpp" line="789"/>
         <source>voxel %1 mm (settings)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2780,17 +2830,17 @@ Volume: %5 m³</source>
         </translation>
     </message>
     <message>
-        <location filename="../ui/changes/ReviewStore.cpp" line="190"/>
+        <location filename="../ui/changes/ReviewStore.cpp" line="192"/>
         <source>No changes are open, so there are no decisions to save.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ReviewStore.cpp" line="195"/>
+        <location filename="../ui/changes/ReviewStore.cpp" line="197"/>
         <source>Cannot keep the earlier decisions: %1 cannot be copied to %2.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/changes/ReviewStore.cpp" line="203"/>
+        <location filename="../ui/changes/ReviewStore.cpp" line="205"/>
         <source>Cannot save the decisions to %1: %2</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3063,7 +3113,7 @@ Volume: %5 m³</source>
     </message>
     <message>
         <location filename="../ui/slice/SliceViewer.cpp" line="223"/>
-        <location filename="../ui/slice/SliceViewer.cpp" line="320"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="333"/>
         <source>Loading…</source>
         <translation type="unfinished"></translation>
     </message>
@@ -3073,196 +3123,196 @@ Volume: %5 m³</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="425"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="438"/>
         <source>%1 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="426"/>
-        <location filename="../ui/slice/SliceViewer.cpp" line="770"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="439"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="795"/>
         <source>%1 cm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="429"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="442"/>
         <source>Scale</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="448"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="461"/>
         <source>N</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="452"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="465"/>
         <source>north up, east right</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="465"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="478"/>
         <source>Signed distance to the wall</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="466"/>
-        <location filename="../ui/slice/SliceViewer.cpp" line="828"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="479"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="853"/>
         <source>unobserved</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="467"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="480"/>
         <source>%1%2 mm rock</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="468"/>
-        <location filename="../ui/slice/SliceViewer.cpp" line="484"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="481"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="497"/>
         <source>%1%2 mm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="469"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="482"/>
         <source>wall</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="470"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="483"/>
         <source>free +%1 mm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="471"/>
-        <location filename="../ui/slice/SliceViewer.cpp" line="487"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="484"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="500"/>
         <source>+%1 mm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="481"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="494"/>
         <source>Current %1 reference, where both saw the voxel</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="482"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="495"/>
         <source>not in both</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="483"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="496"/>
         <source>%1%2 mm gain</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="486"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="499"/>
         <source>loss +%1 mm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="590"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="603"/>
         <source> m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="591"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="604"/>
         <source>Depth below the collar</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="592"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="605"/>
         <source>&amp;Depth:</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="593"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="606"/>
         <source>&amp;Fit</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="594"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="607"/>
         <source>Show the whole shaft cross-section (double-click a pane)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="782"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="807"/>
         <source>Depth</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="767"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="792"/>
         <source>Depth %1 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="768"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="793"/>
         <source>No volume</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="771"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="796"/>
         <source>%1 mm</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="772"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="797"/>
         <source>Wheel, %1%2: 1 layer (%3)  ·  PgUp/PgDn: %4 layers (%5 m)  ·  Ctrl+wheel: zoom  ·  drag: pan</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="780"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="805"/>
         <source>Depth %1 to %2 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="817"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="842"/>
         <source>Point at a pane for the values under the cursor.</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="822"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="847"/>
         <source>x %1 m, y %2 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="825"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="850"/>
         <source>none</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="831"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="856"/>
         <source> (truncated)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="835"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="860"/>
         <source>reference %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="839"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="864"/>
         <source>current %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="844"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="869"/>
         <source>not seen by both</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="846"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="871"/>
         <source> (gain)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="846"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="871"/>
         <source> (loss)</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="847"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="872"/>
         <source>difference %1</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <location filename="../ui/slice/SliceViewer.cpp" line="849"/>
+        <location filename="../ui/slice/SliceViewer.cpp" line="874"/>
         <source>change %1</source>
         <translation type="unfinished"></translation>
     </message>

@@ -41,6 +41,7 @@
 
 #include "ui/changes/ChangeListModel.h"
 #include "ui/changes/ChangeListPanel.h"
+#include "ui/changes/DismissedPanel.h"
 #include "ui/changes/ReviewStore.h"
 #include "ui/developed/DevelopedViewData.h"
 #include "ui/developed/DevelopedViewWidget.h"
@@ -158,6 +159,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(m_developed, &DevelopedViewWidget::changeClicked, this,
           [this](int id) { selectChange(id); });
   connect(m_changes, &ChangeListPanel::changeSelected, this, &MainWindow::onChangeSelected);
+  connect(m_changes->dismissedPanel(), &DismissedPanel::dismissedSelected, this,
+          &MainWindow::onDismissedSelected);
   connect(m_changes, &ChangeListPanel::reviewChanged, this, &MainWindow::onReviewChanged);
   connect(m_jobs, &JobRunner::busyChanged, this, [this](bool busy) {
     m_cancel->setEnabled(busy);
@@ -470,8 +473,8 @@ void MainWindow::showInspection(std::shared_ptr<LoadedInspection> loaded) {
     // Decisions carried over from an earlier review colour the boxes.
     for (const DetectedChange& c : d.changes->set.changes)
       colourChangeBox(c.id);
-    // What the check against the campaigns' own points turned away is not in the list; the log
-    // says where it was and why.
+    // What the check against the campaigns' own points turned away is listed apart, below the
+    // changes; the log says where it was and why.
     for (const DetectedChange& c : d.changes->set.dismissed)
       sw::logInfo(tr("Dismissed by the check against the campaigns' points: a %1 at %2 m, bearing "
                      "%3°, %4 mm in the volumes but %5 mm in the points")
@@ -491,6 +494,8 @@ void MainWindow::showInspection(std::shared_ptr<LoadedInspection> loaded) {
 void MainWindow::clearInspection() {
   m_data.reset();
   m_selected = 0;
+  m_dismissed_shown = 0;
+  m_slices->showDismissed(std::nullopt);
   m_view3d->clear();
   m_slices->setVolumes(nullptr, nullptr);
   m_slices->setChangeMarkers({});
@@ -498,6 +503,7 @@ void MainWindow::clearInspection() {
 }
 
 bool MainWindow::selectChange(int id) {
+  if (id < 0) return selectDismissed(-id);  // a dismissed change's box in the 3D view
   if (!m_data || !m_data->changes) return false;
   const auto& changes = m_data->changes->set.changes;
   const auto it = std::find_if(changes.begin(), changes.end(),
@@ -513,6 +519,7 @@ bool MainWindow::selectChange(int id) {
 }
 
 void MainWindow::onChangeSelected(int id) {
+  if (id != 0) leaveDismissed();
   if (id == m_selected && id != 0) return;
   m_selected = id;
   m_view3d->selectChange(id);
@@ -529,6 +536,57 @@ void MainWindow::onChangeSelected(int id) {
     m_changes->selectChange(id);
     m_selecting = false;
   }
+}
+
+const DetectedChange* MainWindow::findDismissed(int id) const {
+  if (id == 0 || !m_data || !m_data->changes) return nullptr;
+  for (const DetectedChange& c : m_data->changes->set.dismissed)
+    if (c.id == id) return &c;
+  return nullptr;
+}
+
+bool MainWindow::selectDismissed(int id) {
+  if (findDismissed(id) == nullptr) return false;
+  m_changes->dismissedPanel()->select(id);
+  onDismissedSelected(id);
+  return true;
+}
+
+void MainWindow::onDismissedSelected(int id) {
+  const DetectedChange* c = findDismissed(id);
+  if (c == nullptr) {
+    leaveDismissed();
+    return;
+  }
+  m_changes->clearSelection();
+  m_selected = 0;
+  m_developed->setSelectedChange(0);
+  m_slices->setSelectedChange(0);
+  m_dismissed_shown = id;
+  updateChangeBoxes();
+  m_view3d->selectChange(-id);
+  m_view3d->lookAtSelection();
+  m_slices->showDismissed(*c);
+  m_view3d->setSliceDepth(m_slices->depth());
+}
+
+void MainWindow::leaveDismissed() {
+  if (m_dismissed_shown == 0) return;
+  m_dismissed_shown = 0;
+  m_changes->dismissedPanel()->clearSelection();
+  m_slices->showDismissed(std::nullopt);
+  updateChangeBoxes();
+}
+
+void MainWindow::updateChangeBoxes() {
+  if (!m_data) return;
+  std::vector<ChangeBox> boxes = changeBoxes(*m_data);
+  if (const DetectedChange* c = findDismissed(m_dismissed_shown))
+    boxes.push_back(ChangeBox{-c->id, c->kind, ReviewStatus::Pending, c->box, true});
+  m_view3d->setChanges(std::move(boxes));
+  if (m_data->changes)
+    for (const DetectedChange& c : m_data->changes->set.changes)
+      colourChangeBox(c.id);
 }
 
 void MainWindow::onReviewChanged(int id) {

@@ -100,6 +100,11 @@ class MainWindow : public QMainWindow {
   // Selects a change in every view and moves the 3D camera and the slice viewer to it. False
   // when no change has that id.
   bool selectChange(int id);
+  // Shows a change that the check against the campaigns' points dismissed (its number in
+  // changes.json's "dismissed") in every view, as selectChange does; it is selected in the
+  // dismissed list and no change is. False when there is none with that number.
+  bool selectDismissed(int id);
+  int dismissedShown() const { return m_dismissed_shown; }  // 0: none
   // Moves the slice viewer (and the 3D slice plane) to a depth below the collar, metres.
   void showDepth(double depth_m);
 
@@ -144,6 +149,12 @@ class MainWindow : public QMainWindow {
   void showInspection(std::shared_ptr<LoadedInspection> loaded);
   void clearInspection();
   void onChangeSelected(int id);
+  void onDismissedSelected(int id);
+  // The views no longer show a dismissed change.
+  void leaveDismissed();
+  const DetectedChange* findDismissed(int id) const;
+  // The 3D boxes of the changes, coloured by their decisions, and of the dismissed change shown.
+  void updateChangeBoxes();
   void onReviewChanged(int id);
   void colourChangeBox(int id);
   // Projects (ui/MainWindowProject.cpp).
@@ -177,6 +188,7 @@ class MainWindow : public QMainWindow {
   QString m_out_dir;
   std::shared_ptr<const InspectionData> m_data;
   int m_selected = 0;
+  int m_dismissed_shown = 0;
   bool m_selecting = false;
   bool m_failed = false;
 

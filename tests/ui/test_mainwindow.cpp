@@ -17,6 +17,7 @@
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QTableView>
+#include <QToolButton>
 #include <QUndoStack>
 #include <filesystem>
 #include <memory>
@@ -26,6 +27,7 @@
 #include "ui/MainWindow.h"
 #include "ui/changes/ChangeListModel.h"
 #include "ui/changes/ChangeListPanel.h"
+#include "ui/changes/DismissedPanel.h"
 #include "ui/jobs/EventLoopMonitor.h"
 #include "ui/jobs/JobRunner.h"
 #include "ui/log/LogPanel.h"
@@ -218,7 +220,12 @@ class TestMainWindow : public QObject {
     nlohmann::json doc = nlohmann::json::parse(sw::test::readFile(changes_json));
     QVERIFY(doc.at("dismissed").empty());
     nlohmann::json dismissed = doc.at("changes").at(0);
+    // Moved to 12.5 m, box and changed voxels alike.
+    const double dz = -12.5 - dismissed["center"][2].get<double>();
     dismissed["depth_m"] = 12.5;
+    dismissed["center"][2] = -12.5;
+    for (const char* key : {"z_min", "z_max"})
+      if (dismissed.contains(key)) dismissed[key] = dismissed[key].get<double>() + dz;
     dismissed["point_standout_m"] = 0.0031;
     doc["dismissed"] = nlohmann::json::array({dismissed});
     sw::test::writeFile(changes_json, doc.dump(1));
@@ -236,6 +243,41 @@ class TestMainWindow : public QObject {
             sw::ReviewStatus::Confirmed);
     QVERIFY(list->model()->review(list->model()->rowOfChange(other)).status ==
             sw::ReviewStatus::Rejected);
+
+    // The dismissed change is listed apart, closed until asked for; choosing it in that list
+    // shows it in the 3D view (a dashed grey box) and the slices, and selects no change.
+    sw::ui::DismissedPanel* dismissed_list = list->dismissedPanel();
+    QVERIFY(dismissed_list->isVisible());
+    QVERIFY(!dismissed_list->isOpen());
+    QCOMPARE(dismissed_list->count(), 1);
+    QVERIFY2(dismissed_list->toggle()->text().contains(QStringLiteral("(1)")),
+             qPrintable(dismissed_list->toggle()->text()));
+    QCOMPARE(
+        dismissed_list->model()->index(0, sw::ui::ChangeListModel::PointsColumn).data().toString(),
+        QStringLiteral("3.1 mm"));
+    dismissed_list->toggle()->click();
+    QVERIFY(dismissed_list->table()->isVisible());
+    dismissed_list->table()->selectRow(0);
+    QCOMPARE(window.dismissedShown(), 1);
+    QCOMPARE(list->selectedChangeId(), 0);
+    QCOMPARE(window.shaftView()->selectedChange(), -1);
+    QCOMPARE(window.sliceViewer()->selectedChange(), 0);
+    QVERIFY(window.sliceViewer()->dismissedShown().has_value());
+    QVERIFY2(std::abs(window.sliceViewer()->depth() - 12.5) < 0.05,
+             qPrintable(QString::number(window.sliceViewer()->depth())));
+    QVERIFY(window.waitUntilIdle(60'000));
+    QTest::qWait(800);
+    QVERIFY(window.grabWindowImage().save(dir + QStringLiteral("/main-window-dismissed.png")));
+    // Back to a change: the dismissed one leaves every view.
+    QVERIFY(window.selectChange(biggest));
+    QCOMPARE(window.dismissedShown(), 0);
+    QCOMPARE(dismissed_list->selectedId(), 0);
+    QVERIFY(!window.sliceViewer()->dismissedShown().has_value());
+    QCOMPARE(window.shaftView()->selectedChange(), biggest);
+    // A click on its box in the 3D view comes as its negative id.
+    QVERIFY(window.selectChange(-1));
+    QCOMPARE(dismissed_list->selectedId(), 1);
+    QVERIFY(!window.selectDismissed(2));
 
     // The German interface.
     QVERIFY(sw::ui::installTranslation(*qApp, QStringLiteral("de")));

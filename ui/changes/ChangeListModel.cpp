@@ -173,6 +173,9 @@ QVariant ChangeListModel::display(const DetectedChange& c, const ChangeReview& r
       return tr("%1 m²").arg(localNumber(c.area_m2, c.area_m2 < 1 ? 3 : c.area_m2 < 100 ? 2 : 1));
     case DisplacementColumn:
       return tr("%1 mm").arg(localNumber(c.max_displacement_m * 1000, 1));
+    case PointsColumn:
+      return c.point_standout_m ? tr("%1 mm").arg(localNumber(*c.point_standout_m * 1000, 1))
+                                : QString();
     case ScoreColumn:
       return localNumber(c.score, 2);
     case StatusColumn:
@@ -207,6 +210,8 @@ QVariant ChangeListModel::sortKey(const DetectedChange& c, const ChangeReview& r
       return c.area_m2;
     case DisplacementColumn:
       return c.max_displacement_m;
+    case PointsColumn:
+      return c.point_standout_m.value_or(-1);  // not checked first
     case ScoreColumn:
       return c.score;
     case StatusColumn:
@@ -235,10 +240,19 @@ QVariant ChangeListModel::toolTip(const DetectedChange& c, const ChangeReview& r
           .arg(localNumber(c.area_m2, 3), localNumber(c.box.extent.x(), 2),
                localNumber(c.box.extent.y(), 2), localNumber(c.box.extent.z(), 2),
                localNumber(c.volume_m3, 4));
-    case DisplacementColumn:
-      return tr("Displacement of the wall: %1 mm (95th percentile), %2 mm on average")
-          .arg(localNumber(c.max_displacement_m * 1000, 1),
-               localNumber(c.mean_displacement_m * 1000, 1));
+    case DisplacementColumn: {
+      QString text = tr("Displacement of the wall: %1 mm (95th percentile), %2 mm on average")
+                         .arg(localNumber(c.max_displacement_m * 1000, 1),
+                              localNumber(c.mean_displacement_m * 1000, 1));
+      if (c.point_standout_m)
+        text += QLatin1Char('\n') + tr("Stands out of the campaigns' own points by %1 mm")
+                                        .arg(localNumber(*c.point_standout_m * 1000, 1));
+      return text;
+    }
+    case PointsColumn:
+      return c.point_standout_m ? tr("Stands out of the campaigns' own points by %1 mm")
+                                      .arg(localNumber(*c.point_standout_m * 1000, 1))
+                                : tr("Not checked against the campaigns' points");
     case ScoreColumn:
       return tr("How far the change stands above the detection limit (0 to 1)");
     case StatusColumn:
@@ -274,6 +288,8 @@ QVariant ChangeListModel::headerData(int section, Qt::Orientation orientation, i
         return tr("Size");
       case DisplacementColumn:
         return tr("Max. disp.");
+      case PointsColumn:
+        return tr("In points");
       case ScoreColumn:
         return tr("Score");
       case StatusColumn:
@@ -304,6 +320,10 @@ QVariant ChangeListModel::headerData(int section, Qt::Orientation orientation, i
         return tr("Footprint on the wall (m²); the box extents are in the cell's tooltip");
       case DisplacementColumn:
         return tr("Largest displacement of the wall (95th percentile, mm)");
+      case PointsColumn:
+        return tr(
+            "How far the change stands out of the campaigns' own points (mm); one that "
+            "stands out by less than the detection limit is dismissed");
       case ScoreColumn:
         return tr("How far the change stands above the detection limit (0 to 1)");
       case StatusColumn:

@@ -26,6 +26,7 @@ class ChangeListModel : public QAbstractTableModel {
     KindColumn,
     SizeColumn,
     DisplacementColumn,
+    PointsColumn,  // how far the change stands out of the campaigns' points (the check's figure)
     ScoreColumn,
     StatusColumn,
     SeverityColumn,

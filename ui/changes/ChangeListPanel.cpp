@@ -27,6 +27,7 @@
 
 #include "ui/changes/ChangeFilterModel.h"
 #include "ui/changes/ChangeListModel.h"
+#include "ui/changes/DismissedPanel.h"
 #include "ui/changes/ReviewCommand.h"
 #include "ui/changes/ReviewStore.h"
 #include "ui/settings/NumberFormat.h"
@@ -91,6 +92,8 @@ ChangeListPanel::ChangeListPanel(QWidget* parent) : QWidget(parent) {
   m_table->setModel(m_filter);
   m_table->setSortingEnabled(true);
   m_table->sortByColumn(ChangeListModel::IdColumn, Qt::AscendingOrder);
+  // The points' figure is in the displacement's tooltip; the dismissed list shows it as a column.
+  m_table->setColumnHidden(ChangeListModel::PointsColumn, true);
   m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
   m_table->setSelectionMode(QAbstractItemView::SingleSelection);
   m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -110,6 +113,10 @@ ChangeListPanel::ChangeListPanel(QWidget* parent) : QWidget(parent) {
   list->setSpacing(6);
   list->addWidget(m_table, 1);
   list->addWidget(m_count);
+  m_dismissed = new DismissedPanel(this);
+  list->addWidget(m_dismissed);
+  // The decision box says why a dismissed change shown takes none.
+  connect(m_dismissed, &DismissedPanel::dismissedSelected, this, [this] { refreshDecisionBox(); });
   m_body = new QBoxLayout(QBoxLayout::TopToBottom);
   m_body->setSpacing(8);
   m_body->addLayout(list, 1);
@@ -406,6 +413,7 @@ bool ChangeListPanel::openChanges(const QString& changes_json,
   m_undo->clear();  // the commands name changes of the previous list
   m_current_id = 0;
   m_editing_id = 0;
+  m_dismissed->setChanges(m_store->dismissed());
   const ReviewLoadReport& report = m_store->loadReport();
   if (report.isWarning())
     showBanner(report.message, false);
@@ -420,6 +428,7 @@ bool ChangeListPanel::openChanges(const QString& changes_json,
 void ChangeListPanel::clearChanges() {
   commitPendingEdits();
   m_store->close();
+  m_dismissed->setChanges({});
   m_error.clear();
   m_undo->clear();
   m_current_id = 0;
@@ -464,6 +473,13 @@ bool ChangeListPanel::selectChange(int change_id) {
   m_selecting_from_outside = false;
   m_table->scrollTo(index);
   return true;
+}
+
+void ChangeListPanel::clearSelection() {
+  m_selecting_from_outside = true;
+  m_table->selectionModel()->clear();
+  m_selecting_from_outside = false;
+  refreshDecisionBox();
 }
 
 void ChangeListPanel::applyFilters() {
@@ -572,8 +588,11 @@ void ChangeListPanel::refreshDecisionBox() {
   // Filled without signals: showing a review is no edit of it.
   const QSignalBlocker b1(m_severity_combo), b2(m_deadline_check), b3(m_deadline_edit);
   if (!has) {
-    m_title->setText(m_model->rowCount() == 0 ? tr("No changes loaded")
-                                              : tr("Select a change in the list to review it"));
+    m_title->setText(m_dismissed->selectedId() != 0
+                         ? tr("A dismissed change takes no decision: it is not counted as a "
+                              "change")
+                     : m_model->rowCount() == 0 ? tr("No changes loaded")
+                                                : tr("Select a change in the list to review it"));
     m_who->clear();
     m_note_shown.clear();
     m_note_edit->clear();

@@ -34,6 +34,7 @@ namespace sw::ui {
 
 class ChangeFilterModel;
 class ChangeListModel;
+class DismissedPanel;
 class ReviewStore;
 
 class ChangeListPanel : public QWidget {
@@ -64,6 +65,8 @@ class ChangeListPanel : public QWidget {
   ChangeFilterModel* filterModel() const { return m_filter; }
   ReviewStore* store() const { return m_store; }
   QTableView* table() const { return m_table; }
+  // Below the list: the changes the check against the campaigns' points dismissed.
+  DismissedPanel* dismissedPanel() const { return m_dismissed; }
   // The main window adds its undo and redo actions (QUndoStack::createUndoAction) to the Edit
   // menu; the panel has none of its own, so Ctrl+Z is never ambiguous.
   QUndoStack* undoStack() const { return m_undo; }
@@ -76,6 +79,8 @@ class ChangeListPanel : public QWidget {
   // Selects the change (from outside: a click in the 3D view). Filters that hide it are
   // cleared. Does not emit changeSelected. Returns false when there is no such change.
   bool selectChange(int change_id);
+  // No change selected (the inspector looks at a dismissed one). Does not emit changeSelected.
+  void clearSelection();
   void confirmSelected();
   void rejectSelected();
   // Each sets one field of the selected change as one undoable edit (nothing when there is no
@@ -144,6 +149,7 @@ class ChangeListPanel : public QWidget {
   QHBoxLayout* m_filter_row2 = nullptr;
   QBoxLayout* m_body = nullptr;
   QTableView* m_table = nullptr;
+  DismissedPanel* m_dismissed = nullptr;
   QGroupBox* m_decision = nullptr;
   QLabel* m_title = nullptr;
   QToolButton* m_confirm_button = nullptr;

@@ -158,6 +158,7 @@ bool ReviewStore::load(const QString& changes_json, const QString& review_path,
   m_review_path = review_path;
   m_parameters = std::move(changes.parameters);
   m_orphaned = std::move(orphaned);
+  m_dismissed = std::move(changes.set.dismissed);
   m_report = report;
   m_model->setChanges(std::move(changes.set.changes), std::move(reviews));
   return true;
@@ -168,6 +169,7 @@ void ReviewStore::close() {
   m_review_path.clear();
   m_parameters = nlohmann::json::object();
   m_orphaned.clear();
+  m_dismissed.clear();
   m_report = {};
   m_model->setChanges({}, {});
 }

@@ -62,6 +62,9 @@ class ReviewStore : public QObject {
   QString reviewPath() const { return m_review_path; }
   const ReviewLoadReport& loadReport() const { return m_report; }
   const std::vector<ReviewRecord>& orphaned() const { return m_orphaned; }
+  // The changes of the volumes that the check against the campaigns' points dismissed (not in
+  // the model: they take no decision).
+  const std::vector<DetectedChange>& dismissed() const { return m_dismissed; }
 
   // Writes review.json now (atomically). On failure returns false with the message in *error
   // and emits saveFailed. For a project's store it does nothing and returns true.
@@ -86,6 +89,7 @@ class ReviewStore : public QObject {
   QString m_review_path;
   nlohmann::json m_parameters;
   std::vector<ReviewRecord> m_orphaned;
+  std::vector<DetectedChange> m_dismissed;
   ReviewLoadReport m_report;
   bool m_autosave = true;
 };

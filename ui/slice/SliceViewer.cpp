@@ -297,6 +297,19 @@ void SlicePane::paintEvent(QPaintEvent*) {
       p.drawPath(path);
       p.fillPath(path, changeKindColour(c.kind));
     }
+    // A dismissed change looked at: grey and dotted, on the same halo.
+    if (const std::optional<DetectedChange>& c = m_viewer->m_dismissed;
+        c && meetsLayer(*c, f->z_world, m_viewer->m_voxel_m)) {
+      QPolygonF poly;
+      for (const QPointF& q : footprintXY(c->box))
+        poly << m_viewer->worldToPane(this, q);
+      poly = outsetConvex(poly, kOutlineOutsetPx);
+      p.setBrush(Qt::NoBrush);
+      p.setPen(QPen(QColor(255, 255, 255, 230), 5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+      p.drawPolygon(poly);
+      p.setPen(QPen(QColor(90, 90, 90), 2.5, Qt::DotLine, Qt::RoundCap, Qt::RoundJoin));
+      p.drawPolygon(poly);
+    }
     p.setRenderHint(QPainter::Antialiasing, false);
   }
 
@@ -671,16 +684,28 @@ void SliceViewer::showChange(int id) {
   const auto it = std::find_if(m_changes.begin(), m_changes.end(),
                                [id](const DetectedChange& c) { return c.id == id; });
   setSelectedChange(id);
-  if (it == m_changes.end()) return;
+  if (it != m_changes.end()) frameBox(it->box);
+}
+
+void SliceViewer::showDismissed(std::optional<DetectedChange> change) {
+  m_dismissed = std::move(change);
+  if (m_dismissed) {
+    m_selected = 0;
+    frameBox(m_dismissed->box);
+  }
+  updatePanes();
+}
+
+void SliceViewer::frameBox(const Box3& box) {
   // Centred, with a window of four footprints (at least 2.5 m) across when the view shows more
   // than twice that: the change and the wall around it, not the whole shaft.
-  const QRectF fp = footprintXY(it->box).boundingRect();
+  const QRectF fp = footprintXY(box).boundingRect();
   const double window_m = std::max(kChangeWindowM, 4 * std::max(fp.width(), fp.height()));
   const QRectF d = m_panes[0]->dataRect();
   const double want = std::min(d.width(), d.height()) / window_m;
   if (m_px_per_m < 0.5 * want) m_px_per_m = std::min(want, kMaxPixelsPerVoxel / m_voxel_m);
   centreOn(fp.center().x(), fp.center().y());
-  setDepth(-it->box.center.z());
+  setDepth(-box.center.z());
 }
 
 double SliceViewer::depth() const {

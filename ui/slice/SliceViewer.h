@@ -63,6 +63,10 @@ class SliceViewer : public QWidget {
   // Selects a change, steps to its depth and centres the view on it, zooming in to about four
   // footprints (at least 2.5 m) across when the view shows much more than that.
   void showChange(int id);
+  // Outlines a change that the check against the campaigns' points dismissed (grey, dotted)
+  // and moves the view to it as showChange does; nullopt removes the outline. Selects none.
+  void showDismissed(std::optional<DetectedChange> change);
+  const std::optional<DetectedChange>& dismissedShown() const { return m_dismissed; }
 
   // Metres below the collar of the layer asked for last (snapped to the voxel lattice).
   double depth() const;
@@ -132,6 +136,8 @@ class SliceViewer : public QWidget {
   QPointF paneToWorld(const SlicePane* pane, QPointF pos) const;
   QPointF worldToPane(const SlicePane* pane, QPointF xy_world) const;
   int changeAt(QPointF xy_world) const;
+  // Steps to the box's depth and centres the view on it (showChange).
+  void frameBox(const Box3& box);
   std::optional<QPointF> hoverWorld() const;
 
   std::shared_ptr<const TsdVolume> m_reference, m_current;
@@ -159,6 +165,7 @@ class SliceViewer : public QWidget {
 
   std::vector<DetectedChange> m_changes;
   int m_selected = 0;
+  std::optional<DetectedChange> m_dismissed;
 
   QLabel* m_depth_title = nullptr;
   QLabel* m_hint = nullptr;

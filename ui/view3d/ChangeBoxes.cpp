@@ -191,9 +191,10 @@ void ChangeBoxes::style(std::size_t index) {
   const ChangeBox& change = m_changes[index];
   Item& item = m_items[index];
   const bool selected = change.id == m_selected;
-  const ReviewStatus status = change.status;
+  // A dismissed change looks like a rejected one, dashed even when selected.
+  const ReviewStatus status = change.dismissed ? ReviewStatus::Rejected : change.status;
   const auto corners = boxCorners(sceneBox(change));
-  const bool dashed = status == ReviewStatus::Rejected && !selected;
+  const bool dashed = change.dismissed || (status == ReviewStatus::Rejected && !selected);
   setInput(item.edges, edgesPolyData(corners, dashed));
   setInput(item.ghost, edgesPolyData(corners, dashed));
 
@@ -237,13 +238,20 @@ void ChangeBoxes::style(std::size_t index) {
   ghost->SetOpacity(1.0);
 
   vtkTextProperty* text = item.label->GetTextProperty();
-  QString label = QStringLiteral("#%1").arg(change.id);
+  QString label = change.dismissed ? QStringLiteral("D%1").arg(-change.id)
+                                   : QStringLiteral("#%1").arg(change.id);
   if (selected) {
     const double depth = -change.box.center.z();
-    label = QCoreApplication::translate("sw::ui::ChangeBoxes", "#%1  %2, %3, %4 m")
-                .arg(change.id)
-                .arg(kindName(change.kind), statusName(status))
-                .arg(depth, 0, 'f', 2);
+    label = change.dismissed
+                ? QCoreApplication::translate("sw::ui::ChangeBoxes",
+                                              "D%1  %2, dismissed by the points, %3 m")
+                      .arg(-change.id)
+                      .arg(kindName(change.kind))
+                      .arg(depth, 0, 'f', 2)
+                : QCoreApplication::translate("sw::ui::ChangeBoxes", "#%1  %2, %3, %4 m")
+                      .arg(change.id)
+                      .arg(kindName(change.kind), statusName(status))
+                      .arg(depth, 0, 'f', 2);
     text->SetColor(0.05, 0.05, 0.05);
     text->SetBackgroundColor(sel_rgb.data());
     text->SetBackgroundOpacity(1.0);

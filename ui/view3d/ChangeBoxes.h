@@ -2,9 +2,10 @@
 // The detected changes in the 3D view: one oriented box per change, drawn as translucent faces
 // and an outline, coloured by kind (the 2D pictures' kind colours, ViewColours.h) and styled by
 // review status: pending in the kind colour, confirmed bolder and more opaque, rejected thin,
-// dashed and grey. The selected box has a thick yellow outline and a label with its id, kind,
-// status and depth; the others are labelled with their id. Outlines and labels are repeated in
-// the overlay renderer, faintly, so a box behind the wall still shows where it is. GUI thread.
+// dashed and grey (as are dismissed changes). The selected box has a thick yellow outline and a
+// label with its id, kind, status and depth; the others are labelled with their id. Outlines and
+// labels are repeated in the overlay renderer, faintly, so a box behind the wall still shows where
+// it is. GUI thread.
 
 #include <vtkSmartPointer.h>
 
@@ -23,11 +24,15 @@ class vtkRenderer;
 namespace sw::ui {
 
 // A change as the 3D view shows it. `box` is in the world frame (the reference campaign's).
+// A change that the check against the campaigns' points dismissed is drawn grey and dashed
+// whatever its status, with minus its number in changes.json's "dismissed" as its id, so that
+// the ids of both kinds stay distinct.
 struct ChangeBox {
   int id = 0;
   ChangeKind kind = ChangeKind::Gain;
   ReviewStatus status = ReviewStatus::Pending;
   Box3 box;
+  bool dismissed = false;
 };
 
 class ChangeBoxes {
