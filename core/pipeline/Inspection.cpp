@@ -119,6 +119,13 @@ std::string changeParameterText(const ChangeConfig& change) {
   return changesToJson(empty, change, ChangesSources{})["parameters"].dump();
 }
 
+// A string member of a record, "" when it is missing or not a string: a damaged inspect.json
+// has its steps redone rather than failing the run.
+std::string textOf(const json& object, const char* key) {
+  const auto it = object.find(key);
+  return it != object.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
 class InspectDirectory {
  public:
   explicit InspectDirectory(fs::path dir) : dir_(std::move(dir)) {
@@ -129,7 +136,7 @@ class InspectDirectory {
       } catch (const std::exception&) {
         record_ = json::object();  // damaged: every step is redone
       }
-      if (!record_.is_object() || record_.value("format", "") != "shaftwatch-inspect")
+      if (!record_.is_object() || textOf(record_, "format") != "shaftwatch-inspect")
         record_ = json::object();
     } else if (fs::exists(dir_) && !fs::is_empty(dir_, ec)) {
       throw UsageError("--out " + dir_.string() +
@@ -137,7 +144,7 @@ class InspectDirectory {
                        "directory");
     }
     fs::create_directories(dir_);
-    if (!record_.contains("steps")) record_["steps"] = json::object();
+    if (!record_["steps"].is_object()) record_["steps"] = json::object();
     record_["format"] = "shaftwatch-inspect";
     record_["version"] = 1;
   }
@@ -150,11 +157,11 @@ class InspectDirectory {
   std::optional<std::string> whyRedo(const char* step, const std::string& fp) const {
     const json& steps = record_["steps"];
     if (!steps.contains(step) || !steps[step].is_object()) return "";
-    const std::string method = steps[step].value("method", "");
+    const std::string method = textOf(steps[step], "method");
     if (method != methodOf(step))
       return "made by an earlier method (" + (method.empty() ? "not recorded" : method) + "; now " +
              methodOf(step) + ")";
-    if (steps[step].value("fingerprint", "") != fp) return "its inputs or parameters changed";
+    if (textOf(steps[step], "fingerprint") != fp) return "its inputs or parameters changed";
     if (!outputsExist(step)) return "its outputs are missing";
     return std::nullopt;
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <system_error>
 
 #include "core/campaign/Campaign.h"
@@ -48,12 +49,11 @@ void readCampaignManifest(const fs::path& dir, ReportCampaign& out) {
   }
 }
 
-ReportAlignment readAlignment(const fs::path& path) {
+}  // namespace
+
+ReportAlignment parseReportAlignment(std::string_view text, const std::string& name) {
   ReportAlignment out;
-  if (!isFile(path)) return out;
-  const std::string name = displayName(path);
-  const MappedFile file(path);
-  const json doc = parseJson(file.text(), name);
+  const json doc = parseJson(text, name);
   const JsonReader r(name);
   r.header(doc, "shaftwatch-alignment", "an alignment file", 1);
   out.present = true;
@@ -86,25 +86,41 @@ ReportAlignment readAlignment(const fs::path& path) {
   }
   if (const auto it = doc.find("summary"); it != doc.end() && it->is_object()) {
     const json& s = *it;
+    // Informative only: a figure that is missing or not a finite number reads as 0, a count
+    // also where it is negative or beyond an int.
     const auto num = [&](const char* key) {
       const auto k = s.find(key);
-      return k != s.end() && k->is_number() ? k->get<double>() : 0.0;
+      const double v = k != s.end() && k->is_number() ? k->get<double>() : 0.0;
+      return std::isfinite(v) ? v : 0.0;
+    };
+    const auto count = [&](const char* key) {
+      const double v = num(key);
+      return v >= 0 && v <= std::numeric_limits<int>::max() ? static_cast<int>(v) : 0;
     };
     out.median_rms_m = num("median_rms_m");
     out.max_correction_m = num("max_correction_m");
     out.max_correction_deg = num("max_correction_deg");
     out.final_correction_m = num("final_correction_m");
     out.final_correction_deg = num("final_correction_deg");
-    out.degenerate = static_cast<int>(num("degenerate"));
-    out.converged = static_cast<int>(num("converged"));
-    out.without_overlap = static_cast<int>(num("without_overlap"));
-    out.pooled = static_cast<int>(num("pooled"));
+    out.degenerate = count("degenerate");
+    out.converged = count("converged");
+    out.without_overlap = count("without_overlap");
+    out.pooled = count("pooled");
   }
   if (const auto it = doc.find("parameters"); it != doc.end() && it->is_object()) {
     const auto k = it->find("pool_m");
-    if (k != it->end() && k->is_number()) out.pool_m = k->get<double>();
+    if (k != it->end() && k->is_number() && std::isfinite(k->get<double>()))
+      out.pool_m = k->get<double>();
   }
   return out;
+}
+
+namespace {
+
+ReportAlignment readAlignment(const fs::path& path) {
+  if (!isFile(path)) return {};
+  const MappedFile file(path);
+  return parseReportAlignment(file.text(), displayName(path));
 }
 
 std::string imageName(int id, const char* which) {

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/change/Changes.h"
@@ -56,6 +57,10 @@ struct ReportAlignment {
   int pooled = 0;     // profile frames aligned together with their neighbours (optional key)
   double pool_m = 0;  // ... with those within pool_m / 2 of travel (parameters.pool_m)
 };
+
+// aligned/alignment.json (docs/alignment-format.md) as the report reads it. Throws InputError
+// naming `name` and the key where the file is not one.
+ReportAlignment parseReportAlignment(std::string_view text, const std::string& name);
 
 // A change and the decision on it.
 struct ReportFinding {

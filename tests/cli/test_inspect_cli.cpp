@@ -137,6 +137,26 @@ TEST_F(InspectCli, RedoesAStepMadeByAnEarlierMethod) {
       << old.err;
 }
 
+// An inspect.json whose entries have the wrong types is a damaged record: its steps are redone,
+// the run does not fail.
+TEST_F(InspectCli, ADamagedRecordHasItsStepsRedone) {
+  ASSERT_EQ(inspected_.status, 0) << inspected_.err;
+  const fs::path copy = path("damaged-record");
+  fs::copy(out(), copy, fs::copy_options::recursive);
+  test::writeFile(copy / "inspect.json", R"({"format": "shaftwatch-inspect", "steps": {
+      "reference": {"fingerprint": 7, "method": ["fusion"]}, "align": [1]}})");
+  const CommandResult r = runCommand(inspectCommand(copy));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(contains(r.err, "reference: redone, made by an earlier method (not recorded"))
+      << r.err;
+  EXPECT_EQ(readJson(copy / "changes.json")["changes"], readJson(out() / "changes.json")["changes"]);
+  for (const char* text : {R"({"format": 5})", R"({"format": "shaftwatch-inspect", "steps": [1]})"}) {
+    test::writeFile(copy / "inspect.json", text);
+    const CommandResult again = runCommand(inspectCommand(copy));
+    EXPECT_EQ(again.status, 0) << text << "\n" << again.err;
+  }
+}
+
 TEST_F(InspectCli, AFailedRunLeavesNoResultOfOtherInputs) {
   ASSERT_EQ(inspected_.status, 0) << inspected_.err;
   const fs::path copy = path("failed");
