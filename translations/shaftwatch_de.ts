@@ -208,8 +208,8 @@
     </message>
     <message>
         <location filename="../ui/view3d/ChangeBoxes.cpp" line="246"/>
-        <source>D%1  %2, dismissed by the points, %3 m</source>
-        <translation>A%1  %2, von den Punkten aussortiert, %3 m</translation>
+        <source>D%1  %2, dismissed, %3 m</source>
+        <translation>D%1  %2, aussortiert, %3 m</translation>
     </message>
     <message>
         <location filename="../ui/view3d/ChangeBoxes.cpp" line="251"/>

@@ -208,7 +208,7 @@
     </message>
     <message>
         <location filename="../ui/view3d/ChangeBoxes.cpp" line="246"/>
-        <source>D%1  %2, dismissed by the points, %3 m</source>
+        <source>D%1  %2, dismissed, %3 m</source>
         <translation type="unfinished"></translation>
     </message>
     <message>

@@ -45,7 +45,8 @@ AlignmentSummary summarise(const std::vector<FrameCorrection>& frames, double se
 // How far the measured points reach along the sensor's z axis, about which a profiler turns
 // (centralSpan; 0 without points).
 double extentAlongSensorZ(const Measurements& m) {
-  return sampledCentralSpan(m.size(), [&](std::size_t i) { return double{m.point(i).z()}; })
+  return sampledCentralSpan(m.size(),
+                            [&](std::size_t i) { return static_cast<double>(m.point(i).z()); })
       .value_or(0);
 }
 

@@ -243,8 +243,7 @@ void ChangeBoxes::style(std::size_t index) {
   if (selected) {
     const double depth = -change.box.center.z();
     label = change.dismissed
-                ? QCoreApplication::translate("sw::ui::ChangeBoxes",
-                                              "D%1  %2, dismissed by the points, %3 m")
+                ? QCoreApplication::translate("sw::ui::ChangeBoxes", "D%1  %2, dismissed, %3 m")
                       .arg(-change.id)
                       .arg(kindName(change.kind))
                       .arg(depth, 0, 'f', 2)
