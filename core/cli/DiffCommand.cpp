@@ -24,28 +24,40 @@
 namespace sw::cli {
 namespace {
 
-// A volume file as it is, or a campaign fused here (on `origin` when given, so that both
-// volumes share one lattice).
-TsdVolume volumeOf(const std::filesystem::path& path, const FuseConfig& fuse,
-                   const std::optional<Eigen::Vector3d>& origin, Progress& progress) {
-  if (looksLikeVolumeFile(path)) return loadVolume(path, progress).volume;
-  const Campaign campaign = loadCampaign(path);
+// The campaign at `path`, read once for its fusion and its point check; nullopt for a volume
+// file.
+std::optional<Campaign> campaignAt(const std::filesystem::path& path) {
+  if (looksLikeVolumeFile(path)) return std::nullopt;
+  Campaign campaign = loadCampaign(path);
   if (campaign.frames.empty())
     throw InputError(displayName(path), InputLocation::atKey("frames"),
                      "the campaign has no frames");
+  return campaign;
+}
+
+// A volume file as it is, or the campaign read from it fused here (on `origin` when given, so
+// that both volumes share one lattice).
+TsdVolume volumeOf(const std::filesystem::path& path, const std::optional<Campaign>& campaign,
+                   const FuseConfig& fuse, const std::optional<Eigen::Vector3d>& origin,
+                   Progress& progress) {
+  if (!campaign) return loadVolume(path, progress).volume;
   FuseConfig config = fuse;
   if (origin) config.origin = origin;
-  return fuseCampaign(campaign, config, progress).volume;
+  return fuseCampaign(*campaign, config, progress).volume;
 }
 
 // Both volumes. Two volume files are read side by side, the current one quietly; a campaign for
 // the current is fused on the reference's lattice, so it must wait for the reference.
 std::pair<TsdVolume, TsdVolume> volumesOf(const std::filesystem::path& reference_path,
+                                          const std::optional<Campaign>& reference_campaign,
                                           const std::filesystem::path& current_path,
+                                          const std::optional<Campaign>& current_campaign,
                                           const FuseConfig& fuse, Progress& progress) {
-  if (!looksLikeVolumeFile(reference_path) || !looksLikeVolumeFile(current_path)) {
-    TsdVolume reference = volumeOf(reference_path, fuse, std::nullopt, progress);
-    TsdVolume current = volumeOf(current_path, fuse, reference.origin(), progress);
+  if (reference_campaign || current_campaign) {
+    TsdVolume reference =
+        volumeOf(reference_path, reference_campaign, fuse, std::nullopt, progress);
+    TsdVolume current =
+        volumeOf(current_path, current_campaign, fuse, reference.origin(), progress);
     return {std::move(reference), std::move(current)};
   }
   std::optional<TsdVolume> reference, current;
@@ -92,7 +104,11 @@ int runDiff(const std::vector<std::string>& args, Progress& progress) {
   fuse.projection = projectionOption(a);
   fuse.volume = voxelOption(a);
 
-  const auto [reference, current] = volumesOf(reference_path, current_path, fuse, progress);
+  // Both campaigns are read first: a bad one is reported before minutes of fusion.
+  const std::optional<Campaign> reference_campaign = campaignAt(reference_path);
+  const std::optional<Campaign> current_campaign = campaignAt(current_path);
+  const auto [reference, current] =
+      volumesOf(reference_path, reference_campaign, current_path, current_campaign, fuse, progress);
   if (reference.blockCount() == 0)
     throw InputError(displayName(reference_path), "has no observed surface to compare");
   if (current.blockCount() == 0)
@@ -106,9 +122,8 @@ int runDiff(const std::vector<std::string>& args, Progress& progress) {
   ChangeSet set = detectChanges(reference, current, change, progress);
   // Two campaigns (already aligned) can be checked against their own points; two volume files
   // cannot, and the summary says so.
-  if (change.point_check && !looksLikeVolumeFile(reference_path) &&
-      !looksLikeVolumeFile(current_path))
-    checkChangesAgainstPoints(set, loadCampaign(reference_path), loadCampaign(current_path),
+  if (change.point_check && reference_campaign && current_campaign)
+    checkChangesAgainstPoints(set, *reference_campaign, *current_campaign,
                               reference.config().voxel_size_m, progress);
 
   ChangesSources sources;
