@@ -296,9 +296,9 @@ ShaftAxis estimateShaftAxis(const TsdVolume& reference, const ShaftAxisConfig& c
   const SurfacePointStretches stretches(reference);
   const std::size_t blocks = config.stretch_blocks;
   const double origin_z = reference.origin().z();
-  const double margin =
-      static_cast<double>(reference.voxelSize());  // so that a stretch holds its bins' points
-  double z_lo = 0, z_hi = 0, unused = 0;           // relative to the origin, like the points' z
+  // A voxel of margin, so that a stretch holds its bins' points.
+  const double margin = static_cast<double>(reference.voxelSize());
+  double z_lo = 0, z_hi = 0, unused = 0;  // relative to the origin, like the points' z
   bool found = false;
   for (double z = stretches.zMin(); !found && z <= stretches.zMax();) {
     const double h = stretches.heightAbove(z, blocks);
