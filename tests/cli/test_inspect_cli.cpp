@@ -149,8 +149,10 @@ TEST_F(InspectCli, ADamagedRecordHasItsStepsRedone) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(contains(r.err, "reference: redone, made by an earlier method (not recorded"))
       << r.err;
-  EXPECT_EQ(readJson(copy / "changes.json")["changes"], readJson(out() / "changes.json")["changes"]);
-  for (const char* text : {R"({"format": 5})", R"({"format": "shaftwatch-inspect", "steps": [1]})"}) {
+  EXPECT_EQ(readJson(copy / "changes.json")["changes"],
+            readJson(out() / "changes.json")["changes"]);
+  for (const char* text :
+       {R"({"format": 5})", R"({"format": "shaftwatch-inspect", "steps": [1]})"}) {
     test::writeFile(copy / "inspect.json", text);
     const CommandResult again = runCommand(inspectCommand(copy));
     EXPECT_EQ(again.status, 0) << text << "\n" << again.err;
