@@ -30,6 +30,7 @@
 #include "ui/changes/DismissedPanel.h"
 #include "ui/changes/ReviewCommand.h"
 #include "ui/changes/ReviewStore.h"
+#include "ui/changes/TableSelection.h"
 #include "ui/settings/NumberFormat.h"
 
 namespace sw::ui {
@@ -454,9 +455,7 @@ void ChangeListPanel::showBanner(const QString& text, bool error) {
 }
 
 int ChangeListPanel::selectedChangeId() const {
-  const QModelIndex current = m_table->selectionModel()->currentIndex();
-  if (!current.isValid() || !m_table->selectionModel()->isRowSelected(current.row())) return 0;
-  return current.data(ChangeListModel::ChangeIdRole).toInt();
+  return selectedChangeIdIn(m_table);
 }
 
 bool ChangeListPanel::selectChange(int change_id) {
@@ -468,10 +467,8 @@ bool ChangeListPanel::selectChange(int change_id) {
     index = m_filter->mapFromSource(m_model->index(source_row, 0));
   }
   m_selecting_from_outside = true;
-  m_table->selectionModel()->setCurrentIndex(
-      index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+  selectRowOf(m_table, index);
   m_selecting_from_outside = false;
-  m_table->scrollTo(index);
   return true;
 }
 

@@ -10,6 +10,7 @@
 
 #include "ui/changes/ChangeFilterModel.h"
 #include "ui/changes/ChangeListModel.h"
+#include "ui/changes/TableSelection.h"
 
 namespace sw::ui {
 
@@ -70,13 +71,12 @@ void DismissedPanel::setChanges(std::vector<DetectedChange> dismissed) {
   m_model->setChanges(std::move(dismissed));
   setOpen(false);
   setVisible(m_model->rowCount() > 0);
-  m_table->resizeColumnsToContents();
   // As high as its rows, up to five, then it scrolls: the changes above keep the room.
   const int rows = std::clamp(m_model->rowCount(), 1, 5);
   m_table->setFixedHeight(m_table->horizontalHeader()->sizeHint().height() +
                           rows * m_table->verticalHeader()->defaultSectionSize() +
                           2 * m_table->frameWidth());
-  retranslate();
+  retranslate();  // the count in the button, and the columns fitted to the new rows
 }
 
 int DismissedPanel::count() const {
@@ -98,9 +98,7 @@ void DismissedPanel::setOpen(bool open) {
 }
 
 int DismissedPanel::selectedId() const {
-  const QModelIndex current = m_table->selectionModel()->currentIndex();
-  if (!current.isValid() || !m_table->selectionModel()->isRowSelected(current.row())) return 0;
-  return current.data(ChangeListModel::ChangeIdRole).toInt();
+  return selectedChangeIdIn(m_table);
 }
 
 bool DismissedPanel::select(int id) {
@@ -110,10 +108,8 @@ bool DismissedPanel::select(int id) {
   const auto* sorted = static_cast<const ChangeFilterModel*>(m_table->model());
   const QModelIndex index = sorted->mapFromSource(m_model->index(row, 0));
   m_selecting = true;
-  m_table->selectionModel()->setCurrentIndex(
-      index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+  selectRowOf(m_table, index);
   m_selecting = false;
-  m_table->scrollTo(index);
   return true;
 }
 
