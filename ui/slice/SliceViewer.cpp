@@ -271,21 +271,26 @@ void SlicePane::paintEvent(QPaintEvent*) {
   // Change outlines meeting this layer: a white halo under the kind colour.
   if (f != nullptr) {
     p.setRenderHint(QPainter::Antialiasing, true);
-    for (const DetectedChange& c : m_viewer->m_changes) {
-      if (!meetsLayer(c, f->z_world, m_viewer->m_voxel_m)) continue;
+    // A box's footprint, outset a little, as a line of `width` on a white halo; returns it.
+    const auto outline = [&](const Box3& box, const QColor& colour, double width,
+                             Qt::PenStyle style) {
       QPolygonF poly;
-      for (const QPointF& q : footprintXY(c.box))
+      for (const QPointF& q : footprintXY(box))
         poly << m_viewer->worldToPane(this, q);
       poly = outsetConvex(poly, kOutlineOutsetPx);
-      const bool selected = c.id == m_viewer->m_selected;
-      const double w = selected ? 3.5 : 2.0;
       p.setBrush(Qt::NoBrush);
-      p.setPen(
-          QPen(QColor(255, 255, 255, 230), w + 2.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+      p.setPen(QPen(QColor(255, 255, 255, 230), width + 2.5, Qt::SolidLine, Qt::RoundCap,
+                    Qt::RoundJoin));
       p.drawPolygon(poly);
-      p.setPen(QPen(changeKindColour(c.kind), w, selected ? Qt::SolidLine : Qt::DashLine,
-                    Qt::RoundCap, Qt::RoundJoin));
+      p.setPen(QPen(colour, width, style, Qt::RoundCap, Qt::RoundJoin));
       p.drawPolygon(poly);
+      return poly;
+    };
+    for (const DetectedChange& c : m_viewer->m_changes) {
+      if (!meetsLayer(c, f->z_world, m_viewer->m_voxel_m)) continue;
+      const bool selected = c.id == m_viewer->m_selected;
+      const QPolygonF poly = outline(c.box, changeKindColour(c.kind), selected ? 3.5 : 2.0,
+                                     selected ? Qt::SolidLine : Qt::DashLine);
       // The id beside the outline's top-right corner, on a halo.
       const QRectF bb = poly.boundingRect();
       const QString id = QString::number(c.id);
@@ -299,17 +304,8 @@ void SlicePane::paintEvent(QPaintEvent*) {
     }
     // A dismissed change looked at: grey and dotted, on the same halo.
     if (const std::optional<DetectedChange>& c = m_viewer->m_dismissed;
-        c && meetsLayer(*c, f->z_world, m_viewer->m_voxel_m)) {
-      QPolygonF poly;
-      for (const QPointF& q : footprintXY(c->box))
-        poly << m_viewer->worldToPane(this, q);
-      poly = outsetConvex(poly, kOutlineOutsetPx);
-      p.setBrush(Qt::NoBrush);
-      p.setPen(QPen(QColor(255, 255, 255, 230), 5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-      p.drawPolygon(poly);
-      p.setPen(QPen(QColor(90, 90, 90), 2.5, Qt::DotLine, Qt::RoundCap, Qt::RoundJoin));
-      p.drawPolygon(poly);
-    }
+        c && meetsLayer(*c, f->z_world, m_viewer->m_voxel_m))
+      outline(c->box, QColor(90, 90, 90), 2.5, Qt::DotLine);
     p.setRenderHint(QPainter::Antialiasing, false);
   }
 
