@@ -98,7 +98,10 @@ void DismissedPanel::setOpen(bool open) {
 }
 
 int DismissedPanel::selectedId() const {
-  return selectedChangeIdIn(m_table);
+  // The current row's: a click makes a row current before it selects it, and the listeners of
+  // dismissedSelected ask in between.
+  const QModelIndex current = m_table->selectionModel()->currentIndex();
+  return current.isValid() ? current.data(ChangeListModel::ChangeIdRole).toInt() : 0;
 }
 
 bool DismissedPanel::select(int id) {

@@ -35,7 +35,7 @@ class DismissedPanel : public QWidget {
 
   bool isOpen() const;
   void setOpen(bool open);
-  int selectedId() const;  // 0 when none is selected
+  int selectedId() const;  // the current row's change, 0 when there is none
   // Opens the list and selects the dismissed change `id` without emitting dismissedSelected;
   // false when there is none.
   bool select(int id);
