@@ -471,8 +471,7 @@ void MainWindow::showInspection(std::shared_ptr<LoadedInspection> loaded) {
                                 projectReviewFor(fromPath(d.paths.out_dir))))
       showJobError(this, tr("Opening the change list"), m_changes->errorString());
     // Decisions carried over from an earlier review colour the boxes.
-    for (const DetectedChange& c : d.changes->set.changes)
-      colourChangeBox(c.id);
+    colourChangeBoxes();
     // What the check against the campaigns' own points turned away is listed apart, below the
     // changes; the log says where it was and why.
     for (const DetectedChange& c : d.changes->set.dismissed)
@@ -584,9 +583,13 @@ void MainWindow::updateChangeBoxes() {
   if (const DetectedChange* c = findDismissed(m_dismissed_shown))
     boxes.push_back(ChangeBox{-c->id, c->kind, ReviewStatus::Pending, c->box, true});
   m_view3d->setChanges(std::move(boxes));
-  if (m_data->changes)
-    for (const DetectedChange& c : m_data->changes->set.changes)
-      colourChangeBox(c.id);
+  colourChangeBoxes();
+}
+
+void MainWindow::colourChangeBoxes() {
+  if (!m_data || !m_data->changes) return;
+  for (const DetectedChange& c : m_data->changes->set.changes)
+    colourChangeBox(c.id);
 }
 
 void MainWindow::onReviewChanged(int id) {

@@ -157,6 +157,7 @@ class MainWindow : public QMainWindow {
   void updateChangeBoxes();
   void onReviewChanged(int id);
   void colourChangeBox(int id);
+  void colourChangeBoxes();  // every change's box by its decision
   // Projects (ui/MainWindowProject.cpp).
   void createProjectActions();
   void retranslateProject();
